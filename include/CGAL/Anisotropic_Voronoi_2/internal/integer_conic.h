@@ -1,0 +1,42 @@
+// Exact conversion of rational conic coefficients to a primitive integer polynomial.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_INTEGER_CONIC_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_INTEGER_CONIC_H
+
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Lazy_exact_nt.h>
+
+#include <array>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+
+inline const Gmpq& to_gmpq(const Gmpq& q) { return q; }
+template <class ET>
+Gmpq to_gmpq(const Lazy_exact_nt<ET>& q) { return Gmpq(q.exact()); }
+
+/// Multiplies the rationals by the lcm of their denominators and divides by the gcd of the
+/// resulting numerators: the same curve always gives the same integers (the arrangement
+/// kernels cache curve analyses by polynomial).
+template <class FT>
+std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<FT, 6>& c) {
+  std::array<Gmpq, 6> q;
+  for (int i = 0; i < 6; ++i) q[i] = to_gmpq(c[i]);
+  Gmpz l(1), g(0);
+  for (const Gmpq& x : q) mpz_lcm(l.mpz(), l.mpz(), x.denominator().mpz());
+  std::array<Gmpz, 6> r;
+  for (int i = 0; i < 6; ++i) {
+    r[i] = q[i].numerator() * (l / q[i].denominator());
+    mpz_gcd(g.mpz(), g.mpz(), r[i].mpz());
+  }
+  if (g != 0)
+    for (Gmpz& x : r) x /= g;
+  return r;
+}
+
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,209 @@
+// Metrics (Section 2), exact predicates (Sections 5-6) and the constants of Theorem 11,
+// checked against hand-computed values, the paper's numbers and double-precision
+// recomputations away from ties.
+#include <CGAL/Anisotropic_voronoi_traits_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/termination.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace {
+
+typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
+typedef CGAL::Anisotropic_voronoi_traits_2<K> Traits;
+typedef Traits::Metric_2 Metric;
+typedef Traits::Site_2 Site;
+typedef K::Point_2 Point;
+typedef K::FT FT;
+namespace AV = CGAL::Anisotropic_Voronoi_2;
+
+// A metric with eigenvalues l1, l2 and first eigenvector at angle t, rounded to 2^-10.
+Metric random_metric(std::mt19937& rng, double max_ratio) {
+  std::uniform_real_distribution<double> U(0, 1);
+  const double l2 = 1 + 9 * U(rng), l1 = l2 * (1 + (max_ratio - 1) * U(rng)), t = M_PI * U(rng);
+  const double c = std::cos(t), s = std::sin(t);
+  auto r = [](double v) { return std::round(v * 1024) / 1024; };
+  return Metric::from_doubles(r(c * c * l1 + s * s * l2), r(c * s * (l1 - l2)),
+                              r(s * s * l1 + c * c * l2));
+}
+
+double angle_deg(const Metric& M, const Point& a, const Point& b, const Point& c) {
+  const K::Vector_2 u = b - a, v = c - a;
+  const double d = CGAL::to_double(M.inner_product(u, v));
+  return std::acos(d / std::sqrt(CGAL::to_double(M.squared_length(u)) *
+                                 CGAL::to_double(M.squared_length(v)))) * 180 / M_PI;
+}
+
+TEST(Metric, DoublesAreConvertedExactly) {
+  const Metric M = Metric::from_doubles(0.1, 0.0, 0.3);
+  EXPECT_EQ(M.m11(), FT(0.1));
+  EXPECT_NE(M.m11(), FT(1) / FT(10)); // 0.1 is not 1/10 in binary: no silent rounding
+  EXPECT_EQ(M.m22(), FT(0.3));
+}
+
+TEST(Metric, RejectsBadTensorsWithNamedItem) {
+  EXPECT_THROW(Metric(FT(0), FT(0), FT(1)), AV::Invalid_metric_error);
+  EXPECT_THROW(Metric(FT(1), FT(1), FT(1)), AV::Invalid_metric_error);   // det 0
+  EXPECT_THROW(Metric(FT(-1), FT(0), FT(-1)), AV::Invalid_metric_error); // negative definite
+  EXPECT_THROW(Metric::from_doubles(1, 0.5, 0.25, 1), AV::Invalid_metric_error); // asymmetric
+  EXPECT_THROW(Metric::from_doubles(std::nan(""), 0, 1), AV::Invalid_metric_error);
+  EXPECT_THROW(Metric::from_doubles(std::numeric_limits<double>::infinity(), 0, 1),
+               AV::Invalid_metric_error);
+  try {
+    Metric(FT(1), FT(2), FT(1), "metric of site 7");
+    FAIL();
+  } catch (const AV::Invalid_metric_error& e) {
+    EXPECT_NE(std::string(e.what()).find("site 7"), std::string::npos);
+  }
+}
+
+TEST(Metric, SquaredDistanceByHand) {
+  const Metric M(FT(2), FT(1), FT(3));
+  // (3,-1)^T M (3,-1) = 2*9 + 2*1*3*(-1) + 3*1 = 15
+  EXPECT_EQ(M.squared_distance(Point(4, 1), Point(1, 2)), FT(15));
+  EXPECT_EQ(M.determinant(), FT(5));
+}
+
+TEST(RelativeDistortion, ExactTestAgainstKnownValue) {
+  const Metric I, D(FT(4), FT(0), FT(1)); // tau(I, D) = 2
+  EXPECT_TRUE(CGAL::relative_distortion_at_most(I, D, FT(4)));
+  EXPECT_FALSE(CGAL::relative_distortion_at_most(I, D, FT(399) / FT(100)));
+  EXPECT_NEAR(CGAL::relative_distortion(I, D), 2.0, 1e-12);
+  EXPECT_NEAR(CGAL::relative_distortion(D, I), 2.0, 1e-12);
+  EXPECT_TRUE(CGAL::relative_distortion_at_most(D, D, FT(1)));
+}
+
+TEST(RelativeDistortion, ExactTestMatchesDoubleValue) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 500; ++i) {
+    const Metric A = random_metric(rng, 100), B = random_metric(rng, 100);
+    const double t = CGAL::relative_distortion(A, B);
+    ASSERT_GE(t, 1.0);
+    EXPECT_TRUE(CGAL::relative_distortion_at_most(A, B, FT(t * t * (1 + 1e-9))));
+    EXPECT_FALSE(CGAL::relative_distortion_at_most(A, B, FT(t * t * (1 - 1e-9))));
+  }
+}
+
+TEST(Bisector, CoefficientsAgreeWithDistanceComparison) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Traits tr;
+  for (int i = 0; i < 200; ++i) {
+    const Site u(Point(U(rng), U(rng)), random_metric(rng, 100)),
+        v(Point(U(rng), U(rng)), random_metric(rng, 100));
+    const auto c = tr.construct_bisector_coefficients_2_object()(u, v);
+    const Point p(U(rng), U(rng));
+    const FT x = p.x(), y = p.y();
+    const FT f = c[0] * x * x + c[1] * x * y + c[2] * y * y + c[3] * x + c[4] * y + c[5];
+    EXPECT_EQ(CGAL::sign(f), CGAL::sign(u.squared_distance(p) - v.squared_distance(p)));
+    EXPECT_EQ(tr.compare_anisotropic_distance_2_object()(u, v, p),
+              CGAL::Comparison_result(CGAL::sign(f)));
+  }
+}
+
+TEST(Bisector, TieIsEqual) {
+  const Site u(Point(0, 0), Metric()), v(Point(2, 0), Metric(FT(4), FT(0), FT(4)));
+  // d_u = |p|, d_v = 2|p - v|: at p = (4/3, 0), 4/3 = 2 * 2/3.
+  EXPECT_EQ(Traits().compare_anisotropic_distance_2_object()(u, v, Point(FT(4) / 3, 0)),
+            CGAL::EQUAL);
+}
+
+TEST(Wedge, OpenStripForIdentity) {
+  const Site v(Point(0, 0), Metric()), w(Point(1, 0), Metric());
+  Traits::Has_on_wedge_2 in = Traits().has_on_wedge_2_object();
+  EXPECT_TRUE(in(v, w, Point(FT(1) / 2, 100)));
+  EXPECT_FALSE(in(v, w, Point(FT(3) / 2, 0)));
+  EXPECT_FALSE(in(v, w, Point(0, 5))); // the wedge is open
+  EXPECT_FALSE(in(v, w, Point(1, -5)));
+}
+
+TEST(Wedge, AnisotropicAnglesAreMeasuredByEachSite) {
+  // For v with M_v = diag(1, 4) the angle q v w is acute iff (q - v)^T M_v (w - v) > 0.
+  const Site v(Point(0, 0), Metric(FT(1), FT(0), FT(4))), w(Point(1, 1), Metric());
+  Traits::Has_on_wedge_2 in = Traits().has_on_wedge_2_object();
+  // q = (5, -1): from v, (5,-1).M.(1,1) = 5 - 4 = 1 > 0; from w, (4,-2).(-1,-1) = -2 < 0.
+  EXPECT_FALSE(in(v, w, Point(5, -1)));
+  // q = (1, 0): from v, 1 > 0; from w, (0,-1).(-1,-1) = 1 > 0.
+  EXPECT_TRUE(in(v, w, Point(1, 0)));
+  // q = (4, -1) from v: 4 - 4 = 0, on the boundary line.
+  EXPECT_FALSE(in(v, w, Point(4, -1)));
+}
+
+TEST(Orientation, MatchesKernel) {
+  Traits::Orientation_2 o = Traits().orientation_2_object();
+  EXPECT_EQ(o(Point(0, 0), Point(1, 0), Point(0, 1)), CGAL::LEFT_TURN);
+  EXPECT_EQ(o(Point(0, 0), Point(0, 1), Point(1, 0)), CGAL::RIGHT_TURN);
+  EXPECT_EQ(o(Point(0, 0), Point(1, 1), Point(3, 3)), CGAL::COLLINEAR);
+}
+
+TEST(Quality, EquilateralInTheMetric) {
+  // Under M = diag(1, 3) the triangle (0,0), (2,0), (1,1) has three sides of squared length 4.
+  Traits::Has_angle_below_2 below = Traits().has_angle_below_2_object();
+  const Metric M(FT(1), FT(0), FT(3));
+  const Point a(0, 0), b(2, 0), c(1, 1);
+  const FT sin2_60 = FT(3) / 4, eps = FT(1) / 1000000;
+  EXPECT_FALSE(below(M, a, b, c, sin2_60));      // the angles are exactly 60 degrees
+  EXPECT_TRUE(below(M, a, b, c, sin2_60 + eps));
+  // Under the identity the same triangle has angles 45, 45, 90.
+  EXPECT_FALSE(below(Metric(), a, b, c, FT(1) / 2));
+  EXPECT_TRUE(below(Metric(), a, b, c, FT(1) / 2 + eps));
+  EXPECT_TRUE(below(Metric(), a, b, Point(4, 0), FT(0) + eps)); // degenerate
+}
+
+TEST(Quality, MatchesDoubleAnglesAwayFromTies) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  Traits::Has_angle_below_2 below = Traits().has_angle_below_2_object();
+  const double bound = 20;
+  const FT sin2(std::pow(std::sin(bound * M_PI / 180), 2));
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Metric M = random_metric(rng, 100);
+    const Point a(U(rng), U(rng)), b(U(rng), U(rng)), c(U(rng), U(rng));
+    const double m = std::min({angle_deg(M, a, b, c), angle_deg(M, b, c, a), angle_deg(M, c, a, b)});
+    if (std::abs(m - bound) < 1e-6) continue;
+    EXPECT_EQ(below(M, a, b, c, sin2), m < bound) << m;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1900);
+}
+
+TEST(Termination, PaperConstants) {
+  EXPECT_NEAR(AV::gamma_from_angle_bound(0), 1.1278, 1e-4);
+  EXPECT_NEAR(AV::gamma_from_angle_bound(10), 1.0629, 1e-4);
+  EXPECT_NEAR(AV::gamma_from_angle_bound(20), 1.00385, 1e-5);
+  EXPECT_NEAR(AV::max_angle_bound_degrees(), 20.7048, 1e-4);
+  EXPECT_NEAR(AV::input_angle_bound_degrees(AV::gamma_from_angle_bound(0)), 78.99, 1e-2);
+  EXPECT_NEAR(AV::input_angle_bound_degrees(AV::gamma_from_angle_bound(10)), 68.79, 1e-2);
+  EXPECT_NEAR(AV::input_angle_bound_degrees(AV::gamma_from_angle_bound(20)), 60.51, 1e-2);
+  // gamma is a root of Theorem 11's equation.
+  for (double t : {0.0, 5.0, 10.0, 15.0, 20.0}) {
+    const double g = AV::gamma_from_angle_bound(t), g4 = std::pow(g, 4);
+    EXPECT_NEAR(g4 * g4 + 2 * g4 * std::sqrt(g * g + 1) * std::sin(t * M_PI / 180) - g4 - 1, 0,
+                1e-12);
+  }
+  EXPECT_THROW(AV::gamma_from_angle_bound(21), AV::Error);
+  EXPECT_THROW(AV::gamma_from_angle_bound(-1), AV::Error);
+}
+
+TEST(Termination, InputAngleConditionMatchesDoubleAngles) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Traits::Satisfies_input_angle_condition_2 ok = Traits().satisfies_input_angle_condition_2_object();
+  for (double theta : {0.0, 10.0, 20.0}) {
+    const double g = AV::gamma_from_angle_bound(theta), need = AV::input_angle_bound_degrees(g);
+    const FT g2(g * g);
+    for (int i = 0; i < 1000; ++i) {
+      const Metric M = random_metric(rng, 10);
+      const Point o(0, 0), a(U(rng), U(rng)), b(U(rng), U(rng));
+      const double angle = angle_deg(M, o, a, b);
+      if (std::abs(angle - need) < 1e-6) continue;
+      EXPECT_EQ(ok(M, o, a, b, g2), angle >= need) << angle << " vs " << need;
+    }
+  }
+}
+
+} // namespace
