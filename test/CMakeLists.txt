@@ -14,3 +14,64 @@ endfunction()
 
 avd_add_test(test_geometry)
 avd_add_test(test_diagram)
+avd_add_test(test_io)
+target_compile_definitions(test_io PRIVATE AVD_IO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The avd tool on the small files of test/data, through avd_cli.cmake. The expected --locate
+# outputs (*.expected) are checked against exact brute force by test_io.
+if(TARGET avd)
+  function(avd_cli_test name rc)
+    add_test(NAME avd_${name}
+             COMMAND ${CMAKE_COMMAND} -DAVD=$<TARGET_FILE:avd>
+                     -DWORKDIR=${CMAKE_CURRENT_SOURCE_DIR}/data -DRC=${rc} ${ARGN}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/avd_cli.cmake)
+  endfunction()
+  set(out ${CMAKE_CURRENT_BINARY_DIR})
+  avd_cli_test(locate_square 0 "-DARGS=square4.txt|--locate|square4_points.txt"
+               -DSTDOUT_FILE=square4.expected "-DSTDERR_REGEX=dual triangles: +2")
+  avd_cli_test(locate_aniso 0 "-DARGS=aniso.txt|--locate|aniso_points.txt"
+               -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=orphans: +1")
+  avd_cli_test(locate_aniso_conic 0 "-DARGS=aniso.txt|--backend|conic|--locate|aniso_points.txt"
+               -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=backend: +conic")
+  avd_cli_test(locate_orphan 0 "-DARGS=orphan.txt|--box|-1|-2|4|2|--locate|orphan_points.txt"
+               -DSTDOUT_FILE=orphan.expected "-DSTDERR_REGEX=orphans: +1")
+  avd_cli_test(svg_dual 0
+               "-DARGS=square4.txt|--svg|${out}/square4.svg|--isocontours|--dual|--method|envelope"
+               "-DSTDOUT_REGEX=wedged: +yes.*dual triangles: +2" -DSVG=${out}/square4.svg
+               "-DSVG_REGEX=<ellipse .*id=\"dual\"")
+  avd_cli_test(svg_orphan 0 "-DARGS=orphan.txt|--box|-1|-2|4|2|--svg|${out}/orphan.svg"
+               -DSVG=${out}/orphan.svg "-DSVG_REGEX=id=\"orphans\"[^>]*>.<path d=\"M")
+  avd_cli_test(bad_fields 1 -DARGS=bad_fields.txt
+               "-DSTDERR_REGEX=^avd: bad_fields.txt:3: expected 5 fields")
+  avd_cli_test(bad_number 1 -DARGS=bad_number.txt
+               "-DSTDERR_REGEX=^avd: bad_number.txt:2: bad number 'nan'")
+  avd_cli_test(bad_metric 1 -DARGS=bad_metric.txt
+               "-DSTDERR_REGEX=^avd: bad_metric.txt:4: metric is not positive definite")
+  avd_cli_test(duplicate_site 1 -DARGS=duplicate.txt
+               "-DSTDERR_REGEX=^avd: duplicate.txt:5: duplicate site: .* line 2")
+  avd_cli_test(no_sites 1 -DARGS=empty.txt "-DSTDERR_REGEX=^avd: empty.txt: no sites")
+  avd_cli_test(missing_file 1 -DARGS=no_such_file.txt
+               "-DSTDERR_REGEX=^avd: no_such_file.txt: cannot open")
+  avd_cli_test(site_outside_box 1 "-DARGS=square4.txt|--box|0|0|1|1"
+               "-DSTDERR_REGEX=^avd: square4.txt:4: site lies outside the box")
+  avd_cli_test(bad_point 1 "-DARGS=square4.txt|--locate|bad_points.txt"
+               "-DSTDERR_REGEX=^avd: bad_points.txt:3: bad number 'x'")
+  avd_cli_test(point_outside_box 1 "-DARGS=orphan.txt|--locate|outside_points.txt"
+               "-DSTDERR_REGEX=^avd: outside_points.txt:2: point lies outside the box")
+  avd_cli_test(unwritable_svg 1 "-DARGS=square4.txt|--svg|${out}/no_such_dir/x.svg"
+               "-DSTDERR_REGEX=^avd: .*x.svg.tmp: cannot open for writing")
+  avd_cli_test(unknown_option 2 "-DARGS=square4.txt|--frobnicate"
+               "-DSTDERR_REGEX=^avd: unknown option '--frobnicate'")
+  avd_cli_test(unknown_method 2 "-DARGS=square4.txt|--method|loose"
+               "-DSTDERR_REGEX=^avd: unknown method 'loose'")
+  avd_cli_test(unknown_backend 2 "-DARGS=square4.txt|--backend|exotic"
+               "-DSTDERR_REGEX=^avd: unknown backend 'exotic'")
+  avd_cli_test(bad_box 2 "-DARGS=square4.txt|--box|0|0|1|1e"
+               "-DSTDERR_REGEX=^avd: --box: bad number '1e'")
+  avd_cli_test(empty_box 2 "-DARGS=square4.txt|--box|0|0|0|1" "-DSTDERR_REGEX=^avd: --box: empty")
+  avd_cli_test(missing_value 2 "-DARGS=square4.txt|--svg" "-DSTDERR_REGEX=^avd: --svg needs a value")
+  avd_cli_test(no_arguments 2 -DARGS= "-DSTDERR_REGEX=^avd: no site file given")
+  avd_cli_test(isocontours_without_svg 2 "-DARGS=square4.txt|--isocontours"
+               "-DSTDERR_REGEX=^avd: --isocontours needs --svg")
+endif()
+avd_add_test(test_conic_backend)

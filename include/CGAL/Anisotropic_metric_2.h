@@ -13,6 +13,7 @@
 namespace CGAL {
 
 /*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
  * A symmetric positive definite 2x2 metric tensor M = [[m11, m12], [m12, m22]] with exact
  * entries of the kernel's field type. Lengths as seen by its owner p are
  * d_p(a,b)^2 = (a-b)^T M (a-b). Construction checks positive definiteness exactly and throws

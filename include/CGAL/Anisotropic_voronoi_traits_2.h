@@ -13,6 +13,9 @@
 namespace CGAL {
 
 /*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * \cgalModels `AnisotropicVoronoiTraits_2`
+ *
  * Exact predicates for sites with metrics. `K` must have an exact field number type
  * (the default kernel uses `CGAL::Gmpq`): every predicate is decided by the sign of a
  * polynomial in the input rationals, with no rounding and no square root.
@@ -90,11 +93,11 @@ public:
   };
 
   /*!
-   * Does triangle abc have an angle below theta as measured by M, where the bound is given as
-   * sin^2(theta) (a rational, theta <= 90 degrees)? The smallest angle of a triangle is acute,
+   * Tests whether triangle abc has an angle below theta as measured by M, where the bound is
+   * given as sin^2(theta) (a rational, theta <= 90 degrees). The smallest angle of a triangle is acute,
    * so it is enough to test the acute angles: at vertex a with u = b-a, v = c-a the angle is
    * acute iff u^T M v > 0, and sin^2 = det(M) (u x v)^2 / (|u|_M^2 |v|_M^2).
-   * Degenerate triangles (an angle of 0) always fail.
+   * Degenerate triangles have an angle of 0, so the answer for them is always true.
    */
   struct Has_angle_below_2 {
     bool operator()(const Metric_2& M, const Point_2& a, const Point_2& b, const Point_2& c,
@@ -123,7 +126,7 @@ public:
 
   /*!
    * The input-angle condition of Theorem 11 at apex o between segments oa and ob, measured by
-   * M: angle >= 2 arcsin(g/2) with g = gamma^2, i.e. cos(angle) <= 1 - g^2/2 =: k. With
+   * M: angle >= 2 arcsin(g/2) with g = gamma^2, that is cos(angle) <= 1 - g^2/2 =: k. With
    * n = u^T M v and |u|^2|v|^2 = L this is n <= k sqrt(L), decided by squaring with signs.
    */
   struct Satisfies_input_angle_condition_2 {

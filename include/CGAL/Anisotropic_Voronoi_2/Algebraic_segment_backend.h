@@ -20,6 +20,10 @@ namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
 
 /*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * \cgalModels `AnisotropicVoronoiBackend_2`
+ *
+ * Backend on `Arr_algebraic_segment_traits_2<CORE::BigInt>`.
  * Curves are integer polynomials analysed by CGAL's algebraic curve kernel; every point is an
  * exact algebraic point. Bisectors are split into x-monotone pieces, cut at the box sides,
  * and only the pieces inside the box are kept.
@@ -133,7 +137,7 @@ public:
     const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
     const Polynomial_2 f = polynomial(c);
     for (long prec = 16; ; prec *= 2) {
-      if (prec == 512 && kernel.is_zero_at_2_object()(f, p.xy())) return ZERO;
+      if (prec == 128 && kernel.is_zero_at_2_object()(f, p.xy())) return ZERO;
       const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), prec);
       const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), prec);
       const std::pair<Bound, Bound> v = CGAL::internal::Interval_evaluate_2<Polynomial_2, Bound>()(
@@ -244,12 +248,21 @@ private:
     return Comparison_result(sign_at({FT(0), FT(0), FT(0), FT(0), FT(1), -y}, p));
   }
 
+  // Keeps a bounded piece whose interior lies strictly inside the box. The interior point of a
+  // non-vertical piece has a rational x, so only its y needs the algebraic machinery.
   template <class OutputIterator>
   void emit_if_inside(const X_monotone_curve_2& cv, const Box_2& b, OutputIterator& out) const {
     if (!cv.is_finite(ARR_MIN_END) || !cv.is_finite(ARR_MAX_END)) return;
     const Point_2 q = interior_point(cv);
-    if (compare_x(q, b.xmin()) == LARGER && compare_x(q, b.xmax()) == SMALLER &&
-        compare_y(q, b.ymin()) == LARGER && compare_y(q, b.ymax()) == SMALLER)
+    if (!cv.is_vertical()) {
+      const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
+      const Bound x = kernel.bound_between_1_object()(cv.curve_end(ARR_MIN_END).x(),
+                                                      cv.curve_end(ARR_MAX_END).x());
+      if (!(bound(b.xmin()) < x && x < bound(b.xmax()))) return;
+    } else if (compare_x(q, b.xmin()) != LARGER || compare_x(q, b.xmax()) != SMALLER) {
+      return;
+    }
+    if (compare_y(q, b.ymin()) == LARGER && compare_y(q, b.ymax()) == SMALLER)
       *out++ = Curve_or_point(cv);
   }
 

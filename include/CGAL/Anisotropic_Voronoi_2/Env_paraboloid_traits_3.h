@@ -6,23 +6,31 @@
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Object.h>
 
+#include <boost/optional.hpp>
+
+#include <map>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
 
-/// The paraboloid of one site, restricted to the box. `index` is the site's position in the
-/// input; it is how faces of the diagram name their owner.
+/// The paraboloid of one site over `domain`, a rectangle of the box that contains the site's
+/// whole cell (see internal::Cell_bounds). `index` is the site's position in the input; it is
+/// how faces of the diagram name their owner.
 template <class K>
 struct Paraboloid_3 {
   typedef Anisotropic_site_2<K> Site_2;
   std::size_t index;
   Site_2 site;
+  typename K::Iso_rectangle_2 domain;
 };
 
 /*!
- * Model of CGAL's `EnvelopeTraits_3` on top of a backend (model of
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * \cgalModels `EnvelopeTraits_3`
+ *
+ * Envelope traits on top of a backend (model of
  * `AnisotropicVoronoiBackend_2`), from whose arrangement traits it derives. Every question the
  * envelope algorithm asks reduces to the sign of a bisector polynomial
  * f = z_1 - z_2 = d_1^2 - d_2^2 at an exact point of the arrangement:
@@ -68,32 +76,42 @@ public:
     }
   };
 
-  /// The four box sides, the box lying on their positive (above / left) or negative side.
+  /// The sides of the surface's domain, which lies on their positive (above / left) or
+  /// negative side.
   struct Construct_projected_boundary_2 {
     const Self* t;
     template <class OutputIterator>
-    OutputIterator operator()(const Xy_monotone_surface_3&, OutputIterator o) const {
-      for (const auto& side : t->backend_.box_sides(t->box_)) *o++ = make_object(side);
+    OutputIterator operator()(const Xy_monotone_surface_3& s, OutputIterator o) const {
+      for (const auto& side : t->backend_.box_sides(s.domain)) *o++ = make_object(side);
       return o;
     }
   };
 
-  /// The bisector clipped to the box. Multiplicity 0 means "unknown": the envelope algorithm
-  /// then asks which surface is lower on either side.
+  /// The bisector clipped to the common domain. Multiplicity 0 means "unknown": the envelope
+  /// algorithm then asks which surface is lower on either side. The envelope algorithm asks
+  /// again for a pair in every face where the two meet, so answers are cached.
   struct Construct_projected_intersections_2 {
     const Self* t;
     template <class OutputIterator>
     OutputIterator operator()(const Xy_monotone_surface_3& s1, const Xy_monotone_surface_3& s2,
                               OutputIterator o) const {
-      std::vector<typename Backend::Curve_or_point> parts;
-      t->backend_.clip_to_box(bisector(s1, s2), t->box_, std::back_inserter(parts));
-      for (const auto& part : parts) {
-        if (const X_monotone_curve_2* cv = boost::get<X_monotone_curve_2>(&part))
-          *o++ = make_object(std::make_pair(*cv, Multiplicity(0)));
-        else
-          *o++ = make_object(boost::get<Point_2>(part));
+      const std::pair<std::size_t, std::size_t> key((std::min)(s1.index, s2.index),
+                                                    (std::max)(s1.index, s2.index));
+      auto it = t->intersections_.find(key);
+      if (it == t->intersections_.end()) {
+        std::vector<CGAL::Object> objs;
+        const boost::optional<Box_2> common = overlap(s1.domain, s2.domain);
+        std::vector<typename Backend::Curve_or_point> parts;
+        if (common) t->backend_.clip_to_box(bisector(s1, s2), *common, std::back_inserter(parts));
+        for (const auto& part : parts) {
+          if (const X_monotone_curve_2* cv = boost::get<X_monotone_curve_2>(&part))
+            objs.push_back(make_object(std::make_pair(*cv, Multiplicity(0))));
+          else
+            objs.push_back(make_object(boost::get<Point_2>(part)));
+        }
+        it = t->intersections_.emplace(key, std::move(objs)).first;
       }
-      return o;
+      return std::copy(it->second.begin(), it->second.end(), o);
     }
   };
 
@@ -106,10 +124,11 @@ public:
                                  const Surface_3& s2) const {
       return (*this)(t->backend_.interior_point(cv), s1, s2);
     }
-    /// Surfaces that do not meet over the box: compare at a point of the box where they differ.
+    /// Surfaces whose projections do not meet inside their common domain: compare at a point of
+    /// it where they differ.
     Comparison_result operator()(const Surface_3& s1, const Surface_3& s2) const {
       const Conic_coefficients f = bisector(s1, s2);
-      const Box_2& b = t->box_;
+      const Box_2 b = overlap(s1.domain, s2.domain).value_or(t->box_);
       for (int i = 1; i < 8; ++i) {
         const FT x = b.xmin() + (b.xmax() - b.xmin()) * FT(i) / FT(8);
         const Sign s = t->backend_.sign_at(f, t->backend_.point(x, (b.ymin() + b.ymax()) / 2));
@@ -144,6 +163,14 @@ public:
   Compare_z_at_xy_above_3 compare_z_at_xy_above_3_object() const { return {this}; }
   Compare_z_at_xy_below_3 compare_z_at_xy_below_3_object() const { return {this}; }
 
+  /// The common part of two domains, when it has an interior.
+  static boost::optional<Box_2> overlap(const Box_2& a, const Box_2& b) {
+    const FT x0 = (std::max)(a.xmin(), b.xmin()), x1 = (std::min)(a.xmax(), b.xmax()),
+             y0 = (std::max)(a.ymin(), b.ymin()), y1 = (std::min)(a.ymax(), b.ymax());
+    if (!(x0 < x1) || !(y0 < y1)) return boost::none;
+    return Box_2(typename K::Point_2(x0, y0), typename K::Point_2(x1, y1));
+  }
+
 private:
   // The sign of f just above (left of, for vertical curves) or below (right of) cv.
   Comparison_result compare_beside(const X_monotone_curve_2& cv, const Surface_3& s1,
@@ -168,6 +195,7 @@ private:
 
   Box_2 box_;
   Backend backend_;
+  mutable std::map<std::pair<std::size_t, std::size_t>, std::vector<CGAL::Object>> intersections_;
 };
 
 } // namespace Anisotropic_Voronoi_2

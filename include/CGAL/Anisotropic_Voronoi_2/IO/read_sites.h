@@ -1,0 +1,178 @@
+// Readers for site files (`x y m11 m12 m22` per line) and point files (`x y` per line).
+// Numbers are decimal literals converted to exact rationals: "0.1" is 1/10, not the double
+// nearest to it.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_IO_READ_SITES_H
+#define CGAL_ANISOTROPIC_VORONOI_2_IO_READ_SITES_H
+
+#include <CGAL/Anisotropic_metric_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+
+#include <boost/optional.hpp>
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <istream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace IO {
+
+/// Largest decimal exponent parse_decimal() accepts; beyond it a literal is rejected rather
+/// than turned into a rational with thousands of digits.
+constexpr long max_decimal_exponent = 9999;
+
+/*!
+ * The exact value of a decimal literal `[+-]digits[.digits][(e|E)[+-]digits]` (digits may be
+ * missing on one side of the point, not both), or none for anything else: `nan`, `inf`, hex,
+ * trailing characters, an exponent beyond max_decimal_exponent.
+ */
+inline boost::optional<Gmpq> parse_decimal(const std::string& s) {
+  std::size_t i = 0;
+  const bool negative = i < s.size() && s[i] == '-';
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+  std::string digits; // mantissa without the point
+  std::size_t frac_digits = 0;
+  for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) digits += s[i];
+  if (i < s.size() && s[i] == '.')
+    for (++i; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i, ++frac_digits)
+      digits += s[i];
+  if (digits.empty()) return boost::none;
+  long exponent = 0;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    const bool exp_negative = i < s.size() && s[i] == '-';
+    if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+    if (i == s.size()) return boost::none;
+    for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) {
+      exponent = 10 * exponent + (s[i] - '0');
+      if (exponent > max_decimal_exponent) return boost::none;
+    }
+    if (exp_negative) exponent = -exponent;
+  }
+  if (i != s.size()) return boost::none;
+  Gmpz mantissa;
+  mpz_set_str(mantissa.mpz(), digits.c_str(), 10);
+  if (negative) mantissa = -mantissa;
+  const long shift = exponent - static_cast<long>(frac_digits);
+  Gmpz power;
+  mpz_ui_pow_ui(power.mpz(), 10, static_cast<unsigned long>(shift < 0 ? -shift : shift));
+  return shift < 0 ? Gmpq(mantissa, power) : Gmpq(mantissa * power);
+}
+
+namespace internal {
+
+// Splits a line into whitespace-separated fields, dropping everything from '#' on.
+inline std::vector<std::string> fields(const std::string& line) {
+  std::istringstream is(line.substr(0, line.find('#')));
+  std::vector<std::string> r;
+  for (std::string f; is >> f;) r.push_back(f);
+  return r;
+}
+
+inline Gmpq number(const std::string& field, const std::string& file, std::size_t line) {
+  const boost::optional<Gmpq> q = parse_decimal(field);
+  if (!q) throw Parse_error(file, line, "bad number '" + field + "'");
+  return *q;
+}
+
+// Calls f(fields, line number) for each non-blank line; other field counts than `n` are errors.
+template <class F>
+void for_each_record(std::istream& in, const std::string& file, std::size_t n,
+                     const char* layout, F f) {
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    const std::vector<std::string> v = fields(text);
+    if (v.empty()) continue;
+    if (v.size() != n)
+      throw Parse_error(file, line, "expected " + std::to_string(n) + " fields (" + layout +
+                                        "), found " + std::to_string(v.size()));
+    f(v, line);
+  }
+  if (in.bad()) throw Error(file + ": read error");
+}
+
+inline std::ifstream open(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file + ": cannot open (" + std::strerror(errno) + ")");
+  return in;
+}
+
+} // namespace internal
+
+/*!
+ * Reads sites, one `x y m11 m12 m22` per line; `#` starts a comment and blank lines are
+ * skipped. `file` names the input in error messages. If `lines` is given, it receives the
+ * 1-based line of each site. Throws Parse_error ("file:line: problem") for a wrong number of
+ * fields, a bad number, a metric that is not positive definite, or a site at the same point as
+ * an earlier one.
+ */
+template <class K>
+std::vector<Anisotropic_site_2<K>> read_sites(std::istream& in, const std::string& file,
+                                              std::vector<std::size_t>* lines = nullptr) {
+  typedef typename K::FT FT;
+  std::vector<Anisotropic_site_2<K>> sites;
+  std::map<std::pair<Gmpq, Gmpq>, std::size_t> seen; // point -> line, for duplicates
+  internal::for_each_record(in, file, 5, "x y m11 m12 m22",
+                            [&](const std::vector<std::string>& v, std::size_t line) {
+    Gmpq q[5];
+    for (int i = 0; i < 5; ++i) q[i] = internal::number(v[i], file, line);
+    const auto ins = seen.emplace(std::make_pair(q[0], q[1]), line);
+    if (!ins.second)
+      throw Parse_error(file, line, "duplicate site: same point as the site on line " +
+                                        std::to_string(ins.first->second));
+    try {
+      sites.emplace_back(typename K::Point_2(FT(q[0]), FT(q[1])),
+                         Anisotropic_metric_2<K>(FT(q[2]), FT(q[3]), FT(q[4])));
+    } catch (const Invalid_metric_error& e) {
+      throw Parse_error(file, line, e.what());
+    }
+    if (lines) lines->push_back(line);
+  });
+  return sites;
+}
+
+/// Reads the site file `file` (see above); throws Error if it cannot be opened.
+template <class K>
+std::vector<Anisotropic_site_2<K>> read_sites(const std::string& file,
+                                              std::vector<std::size_t>* lines = nullptr) {
+  std::ifstream in = internal::open(file);
+  return read_sites<K>(in, file, lines);
+}
+
+/// Reads points, one `x y` per line, with the comment rules of read_sites().
+template <class K>
+std::vector<typename K::Point_2> read_points(std::istream& in, const std::string& file,
+                                             std::vector<std::size_t>* lines = nullptr) {
+  typedef typename K::FT FT;
+  std::vector<typename K::Point_2> points;
+  internal::for_each_record(in, file, 2, "x y",
+                            [&](const std::vector<std::string>& v, std::size_t line) {
+    points.emplace_back(FT(internal::number(v[0], file, line)),
+                        FT(internal::number(v[1], file, line)));
+    if (lines) lines->push_back(line);
+  });
+  return points;
+}
+
+/// Reads the point file `file`; throws Error if it cannot be opened.
+template <class K>
+std::vector<typename K::Point_2> read_points(const std::string& file,
+                                             std::vector<std::size_t>* lines = nullptr) {
+  std::ifstream in = internal::open(file);
+  return read_points<K>(in, file, lines);
+}
+
+} // namespace IO
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif
