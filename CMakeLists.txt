@@ -21,7 +21,7 @@ target_compile_features(Anisotropic_Voronoi_2 INTERFACE cxx_std_17)
 add_library(avd_warnings INTERFACE)
 target_compile_options(avd_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter
   -Wno-deprecated-declarations -Wno-maybe-uninitialized
-  -Wno-use-after-free) # the last two fire inside CGAL's own templates
+  -Wno-use-after-free -Wno-uninitialized) # these fire inside CGAL's own templates
 
 include(GNUInstallDirs)
 install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

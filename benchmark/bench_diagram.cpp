@@ -1,7 +1,10 @@
 // Timed driver: the exact diagram for n sites, random or mesh-like, with one backend.
 //   bench_diagram [--backend algebraic|conic] [--input random|mesh] [--order file|random|morton] N...
+// Sites lie in the unit square (coordinates and metric entries on a 2^-20 grid, see
+// site_sets.h), the diagram is computed in the unit square.
 // Prints one line per N: input, n, backend, seconds, V, E, F, orphans.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
 
 #include <chrono>
@@ -37,6 +40,12 @@ int main(int argc, char** argv) {
       const int n = std::atoi(argv[i]);
       if (backend == "algebraic")
         run<CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>(input, order, n, "algebraic");
+      else if (backend == "conic")
+        run<CGAL::Anisotropic_Voronoi_2::Conic_backend<K>>(input, order, n, "conic");
+      else {
+        std::cerr << "bench_diagram: unknown backend " << backend << "\n";
+        return 2;
+      }
     }
   }
 }

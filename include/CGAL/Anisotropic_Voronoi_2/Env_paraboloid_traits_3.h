@@ -9,6 +9,7 @@
 #include <boost/optional.hpp>
 
 #include <map>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -97,8 +98,8 @@ public:
                               OutputIterator o) const {
       const std::pair<std::size_t, std::size_t> key((std::min)(s1.index, s2.index),
                                                     (std::max)(s1.index, s2.index));
-      auto it = t->intersections_.find(key);
-      if (it == t->intersections_.end()) {
+      auto it = t->intersections_->find(key);
+      if (it == t->intersections_->end()) {
         std::vector<CGAL::Object> objs;
         const boost::optional<Box_2> common = overlap(s1.domain, s2.domain);
         std::vector<typename Backend::Curve_or_point> parts;
@@ -109,7 +110,7 @@ public:
           else
             objs.push_back(make_object(boost::get<Point_2>(part)));
         }
-        it = t->intersections_.emplace(key, std::move(objs)).first;
+        it = t->intersections_->emplace(key, std::move(objs)).first;
       }
       return std::copy(it->second.begin(), it->second.end(), o);
     }
@@ -195,7 +196,9 @@ private:
 
   Box_2 box_;
   Backend backend_;
-  mutable std::map<std::pair<std::size_t, std::size_t>, std::vector<CGAL::Object>> intersections_;
+  // Shared: the envelope algorithm copies its traits into every sub-algorithm.
+  typedef std::map<std::pair<std::size_t, std::size_t>, std::vector<CGAL::Object>> Cache;
+  std::shared_ptr<Cache> intersections_ = std::make_shared<Cache>();
 };
 
 } // namespace Anisotropic_Voronoi_2
