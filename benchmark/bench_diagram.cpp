@@ -1,5 +1,6 @@
 // Timed driver: the exact diagram for n sites, random or mesh-like, with one backend.
 //   bench_diagram [--backend algebraic|conic] [--input random|mesh] [--order file|random|morton] N...
+//   bench_diagram --input mesh --write-sites FILE N    (the same sites in avd's format)
 // Sites lie in the unit square (coordinates and metric entries on a 2^-20 grid, see
 // site_sets.h), the diagram is computed in the unit square.
 // Prints one line per N: input, n, backend, seconds, V, E, F, orphans.
@@ -9,7 +10,10 @@
 
 #include <chrono>
 #include <cstring>
+#include <fstream>
+#include <stdexcept>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
@@ -30,12 +34,44 @@ void run(const std::string& input, const std::string& order, int n, const char* 
             << std::endl;
 }
 
+// k / 2^m written exactly in decimal (k 5^m / 10^m), so that avd reads back the same rational.
+std::string exact_decimal(const CGAL::Gmpq& q) {
+  CGAL::Gmpz d = q.denominator(), n = q.numerator();
+  std::size_t m = 0;
+  while (d > 1) {
+    if (mpz_odd_p(d.mpz())) throw std::runtime_error("not a dyadic rational");
+    d /= 2; n *= 5; ++m;
+  }
+  const bool neg = n < 0;
+  std::ostringstream os;
+  os << (neg ? -n : n);
+  std::string digits = os.str();
+  if (digits.size() <= m) digits.insert(0, m + 1 - digits.size(), '0');
+  if (m > 0) digits.insert(digits.size() - m, ".");
+  return (neg ? "-" : "") + digits;
+}
+
+void write_sites(const std::string& input, int n, const std::string& file) {
+  namespace AV = CGAL::Anisotropic_Voronoi_2;
+  const auto s = input == "mesh" ? AV::jittered_grid_sites<K>(n, 1) : AV::random_sites<K>(n, 1, 100.0);
+  std::ofstream out(file);
+  out << "# bench_diagram --input " << input << " --write-sites " << file << " " << n << "\n";
+  for (const auto& v : s)
+    out << exact_decimal(v.point.x()) << " " << exact_decimal(v.point.y()) << " "
+        << exact_decimal(v.metric.m11()) << " " << exact_decimal(v.metric.m12()) << " "
+        << exact_decimal(v.metric.m22()) << "\n";
+}
+
 int main(int argc, char** argv) {
   std::string backend = "algebraic", input = "mesh", order = "file";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--backend") && i + 1 < argc) backend = argv[++i];
     else if (!std::strcmp(argv[i], "--input") && i + 1 < argc) input = argv[++i];
     else if (!std::strcmp(argv[i], "--order") && i + 1 < argc) order = argv[++i];
+    else if (!std::strcmp(argv[i], "--write-sites") && i + 2 < argc) {
+      write_sites(input, std::atoi(argv[i + 2]), argv[i + 1]);
+      return 0;
+    }
     else {
       const int n = std::atoi(argv[i]);
       if (backend == "algebraic")

@@ -298,6 +298,31 @@ TEST(Diagram, StrongAnisotropyBreaksTheWedgeConditions) {
   }
 }
 
+TEST(Diagram, WedgeAtExactPointsAgreesWithRationalPredicate) {
+  // The envelope traits decide wedge membership at arrangement points by signs at algebraic
+  // points; at rational points this must match the rational predicate of the geometric traits.
+  const std::vector<Site> s = random_sites(5, 6);
+  Diagram::Envelope_traits traits(K::Iso_rectangle_2(Point(0, 0), Point(1, 1)));
+  const auto exact = traits.has_on_wedge_2_object();
+  const auto rational = Diagram::Geom_traits().has_on_wedge_2_object();
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> U(-1, 2);
+  int inside = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Point q(r10(U(rng)), r10(U(rng)));
+    const Site &v = s[i % 6], &w = s[(i / 6 + 1 + i % 6) % 6];
+    if (&v == &w) continue;
+    const bool r = rational(v, w, q);
+    EXPECT_EQ(exact(v, w, traits.backend().point(q.x(), q.y())), r);
+    inside += r;
+  }
+  EXPECT_GT(inside, 10);
+  // On a wedge boundary line (the open wedge excludes it).
+  const Site a(Point(0, 0), Metric()), b(Point(1, 0), Metric());
+  EXPECT_FALSE(exact(a, b, traits.backend().point(FT(0), FT(3))));
+  EXPECT_TRUE(exact(a, b, traits.backend().point(FT(1, 3), FT(3))));
+}
+
 TEST(Diagram, BadInputGivesTypedErrors) {
   std::vector<Site> s = {Site(Point(0, 0), Metric()), Site(Point(1, 0), Metric()),
                          Site(Point(0, 0), Metric(FT(2), FT(0), FT(2)))};

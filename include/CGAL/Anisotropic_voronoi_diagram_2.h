@@ -199,15 +199,16 @@ public:
     Wedge_report r;
     const Backend& b = backend();
     typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
+    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
     for (Halfedge_const_handle e : voronoi_arcs()) {
       const std::vector<std::size_t> o = owners(e);
       const Arr_point_2 q = b.interior_point(e->curve());
       bool ok = true;
       for_each_pair(o, [&](std::size_t i, std::size_t j) {
         const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
+        ok = ok && in_wedge(sites_[i], sites_[j], q);
         for (const auto& l : wedge_lines(sites_[i], sites_[j]))
-          if (ok && (b.sign_at(linear(l), q) != POSITIVE || b.line_meets_interior(l, e->curve(), f)))
-            ok = false;
+          ok = ok && !b.line_meets_interior(l, e->curve(), f);
       });
       if (!ok) r.unwedged_arcs.push_back(e);
     }
@@ -219,11 +220,10 @@ public:
 
   /// Is the point of v inside wedge(u,w) for every pair u, w of its owners?
   bool is_wedged(Vertex_const_handle v) const {
-    typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
+    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
     bool ok = true;
     for_each_pair(owners(v), [&](std::size_t i, std::size_t j) {
-      for (const auto& l : wedge_lines(sites_[i], sites_[j]))
-        if (backend().sign_at(linear(l), v->point()) != POSITIVE) ok = false;
+      ok = ok && in_wedge(sites_[i], sites_[j], v->point());
     });
     return ok;
   }
@@ -264,10 +264,6 @@ private:
   // Point location works on the arrangement the envelope diagram derives from.
   typedef typename Arrangement_2::Arrangement Base_arrangement;
   typedef Arr_trapezoid_ric_point_location<Base_arrangement> Point_location;
-
-  static typename Geom_traits::Conic_coefficients linear(const std::array<FT, 3>& l) {
-    return {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
-  }
 
   template <class F>
   static void for_each_pair(const std::vector<std::size_t>& o, F f) {

@@ -155,6 +155,20 @@ public:
     }
   };
 
+  /// Wedge membership (Definition 2) at an exact point of the arrangement, such as a Voronoi
+  /// vertex: the signs of the two linear forms of Construct_wedge_lines_2 at the point.
+  struct Has_on_wedge_2 {
+    const Self* t;
+    bool operator()(const typename Geometry::Site_2& v, const typename Geometry::Site_2& w,
+                    const Point_2& q) const {
+      for (const auto& l : typename Geometry::Construct_wedge_lines_2()(v, w))
+        if (t->backend_.sign_at({FT(0), FT(0), FT(0), l[0], l[1], l[2]}, q) != POSITIVE)
+          return false;
+      return true;
+    }
+  };
+
+  Has_on_wedge_2 has_on_wedge_2_object() const { return {this}; }
   Make_xy_monotone_3 make_xy_monotone_3_object() const { return {}; }
   Construct_projected_boundary_2 construct_projected_boundary_2_object() const { return {this}; }
   Construct_projected_intersections_2 construct_projected_intersections_2_object() const {
