@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "brute_force.h"
+
 #include <algorithm>
 #include <random>
 #include <string>
@@ -305,17 +307,6 @@ TEST(ConicBackend, SpecialSegmentIntersectionMultiplicity) {
 
 Site site(const FT& x, const FT& y, const FT& a, const FT& b, const FT& c) {
   return Site(Point(x, y), Metric(a, b, c));
-}
-
-std::vector<std::size_t> brute_force_owners(const std::vector<Site>& s, const Point& p) {
-  std::vector<std::size_t> best{0};
-  FT d = s[0].squared_distance(p);
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    const FT e = s[i].squared_distance(p);
-    if (e < d) { d = e; best = {i}; }
-    else if (e == d) best.push_back(i);
-  }
-  return best;
 }
 
 // Both backends on the same sites: the same arrangement sizes, Voronoi elements and wedge

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "brute_force.h"
+
 #include <cmath>
 #include <random>
 #include <set>
@@ -56,17 +58,6 @@ std::vector<Site> grid_sites(unsigned seed, int k) {
       s.emplace_back(Point(r10(x), r10(y)), metric(1 / (h1 * h1), 1 / (h2 * h2), M_PI / 2 * x));
     }
   return s;
-}
-
-std::vector<std::size_t> brute_force_owners(const std::vector<Site>& s, const Point& p) {
-  std::vector<std::size_t> best{0};
-  FT d = s[0].squared_distance(p);
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    const FT e = s[i].squared_distance(p);
-    if (e < d) { d = e; best = {i}; }
-    else if (e == d) best.push_back(i);
-  }
-  return best;
 }
 
 // Points in the diagram's box, on a 2^-12 grid so that a few land on arcs of simple inputs.

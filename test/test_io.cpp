@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "brute_force.h"
+
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -146,10 +148,8 @@ void expect_expected_file_is_brute_force(const std::string& name) {
   for (const Point& q : p) {
     std::string expected, owners;
     ASSERT_TRUE(std::getline(in, expected)) << name << ": too few expected lines";
-    Q best = s[0].squared_distance(q);
-    for (const Site& v : s) best = (std::min)(best, v.squared_distance(q));
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (s[i].squared_distance(q) == best) owners += (owners.empty() ? "" : ",") + std::to_string(i);
+    for (std::size_t i : brute_force_owners(s, q))
+      owners += (owners.empty() ? "" : ",") + std::to_string(i);
     EXPECT_EQ(expected, owners) << name << " at " << q;
     ties += owners.find(',') != std::string::npos;
   }
