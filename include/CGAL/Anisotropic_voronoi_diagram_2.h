@@ -87,7 +87,6 @@ public:
     for (std::size_t i = 0; i < sites_.size(); ++i)
       surfaces.push_back({i, sites_[i], bounds.rectangles()[i]});
     lower_envelope_3(surfaces.begin(), surfaces.end(), *arr_);
-    remove_domain_seams();
     pl_ = std::make_unique<Point_location>(static_cast<Base_arrangement&>(*arr_));
     mark_orphans();
   }
@@ -269,36 +268,6 @@ private:
   static void for_each_pair(const std::vector<std::size_t>& o, F f) {
     for (std::size_t i = 0; i < o.size(); ++i)
       for (std::size_t j = i + 1; j < o.size(); ++j) f(o[i], o[j]);
-  }
-
-  // The envelope keeps some pieces of the surfaces' domain boundaries (internal::Cell_bounds)
-  // that separate faces of one owner; remove them, then merge the arcs they cut.
-  void remove_domain_seams() {
-    typedef typename Arrangement_2::Halfedge_handle Halfedge_handle;
-    std::vector<Halfedge_handle> seams;
-    for (auto e = arr_->edges_begin(); e != arr_->edges_end(); ++e) {
-      const std::vector<std::size_t> o = owners(Halfedge_const_handle(e));
-      if (!o.empty() && owners(Face_const_handle(e->face())) == o &&
-          owners(Face_const_handle(e->twin()->face())) == o)
-        seams.push_back(e);
-    }
-    for (Halfedge_handle e : seams) arr_->remove_edge(e);
-    const auto& tr = *traits_;
-    std::vector<typename Arrangement_2::Vertex_handle> joints;
-    for (auto v = arr_->vertices_begin(); v != arr_->vertices_end(); ++v) {
-      if (v->degree() != 2) continue;
-      const Halfedge_handle e1 = v->incident_halfedges(), e2 = e1->next();
-      const std::vector<std::size_t> o = owners(Vertex_const_handle(v));
-      if (owners(Halfedge_const_handle(e1)) == o && owners(Halfedge_const_handle(e2)) == o &&
-          tr.are_mergeable_2_object()(e1->curve(), e2->curve()))
-        joints.push_back(v);
-    }
-    for (auto v : joints) {
-      const Halfedge_handle e1 = v->incident_halfedges(), e2 = e1->next();
-      Arr_curve_2 c;
-      tr.merge_2_object()(e1->curve(), e2->curve(), c);
-      arr_->merge_edge(e1, e2, c);
-    }
   }
 
   void check_sites() const {
