@@ -96,7 +96,8 @@ public:
   const Arrangement_2& arrangement() const { return *arr_; }
   const Backend& backend() const { return traits_->backend(); }
 
-  /// The box of the sites enlarged by a quarter of its extent (at least 1) on every side.
+  /// The box of the sites enlarged on every side by a quarter of its larger extent (by 1 for a
+  /// single site).
   static Box_2 default_box(const std::vector<Site_2>& s) {
     FT x0 = s[0].point.x(), x1 = x0, y0 = s[0].point.y(), y1 = y0;
     for (const Site_2& v : s) {
