@@ -16,7 +16,6 @@
 #include <array>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <vector>
 
 namespace CGAL {
@@ -144,10 +143,10 @@ public:
 
   /// Is the vertex on the boundary of the box?
   bool on_box_boundary(Vertex_const_handle v) const {
-    const Backend& b = backend();
-    auto on = [&](const FT& x, int coord) {
-      const FT c[6] = {0, 0, 0, FT(coord == 0), FT(coord == 1), -x};
-      return b.sign_at({c[0], c[1], c[2], c[3], c[4], c[5]}, v->point()) == ZERO;
+    // On the line x = c (coord 0) or y = c (coord 1): the linear form vanishes at the point.
+    auto on = [&](const FT& c, int coord) {
+      return backend().sign_at({FT(0), FT(0), FT(0), FT(coord == 0), FT(coord == 1), -c},
+                               v->point()) == ZERO;
     };
     return on(box_.xmin(), 0) || on(box_.xmax(), 0) || on(box_.ymin(), 1) || on(box_.ymax(), 1);
   }

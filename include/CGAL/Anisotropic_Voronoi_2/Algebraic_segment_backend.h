@@ -155,8 +155,7 @@ public:
       const Bound y = kernel.bound_between_y_2_object()(p.xy(), q.xy());
       return Point_2(p.x(), horizontal_line(y), 0);
     }
-    const Bound x = kernel.bound_between_1_object()(p.x(), q.x());
-    return traits_.construct_point_2_object()(Algebraic_real_1(x), cv);
+    return traits_.construct_point_2_object()(Algebraic_real_1(interior_x(cv)), cv);
   }
 
   bool is_vertical(const X_monotone_curve_2& cv) const { return cv.is_vertical(); }
@@ -210,6 +209,12 @@ private:
     return Bound(n, d);
   }
 
+  // A rational x strictly inside the x-range of a bounded non-vertical curve.
+  static Bound interior_x(const X_monotone_curve_2& cv) {
+    return Arr_traits::CKvA_2::instance().kernel().bound_between_1_object()(
+        cv.curve_end(ARR_MIN_END).x(), cv.curve_end(ARR_MAX_END).x());
+  }
+
   Curve_2 horizontal_line(const Bound& y) const {
     typedef typename Polynomial_2::NT Polynomial_1;
     CORE::BigInt n, d;
@@ -253,14 +258,14 @@ private:
   template <class OutputIterator>
   void emit_if_inside(const X_monotone_curve_2& cv, const Box_2& b, OutputIterator& out) const {
     if (!cv.is_finite(ARR_MIN_END) || !cv.is_finite(ARR_MAX_END)) return;
-    const Point_2 q = interior_point(cv);
+    Point_2 q;
     if (!cv.is_vertical()) {
-      const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
-      const Bound x = kernel.bound_between_1_object()(cv.curve_end(ARR_MIN_END).x(),
-                                                      cv.curve_end(ARR_MAX_END).x());
+      const Bound x = interior_x(cv);
       if (!(bound(b.xmin()) < x && x < bound(b.xmax()))) return;
-    } else if (compare_x(q, b.xmin()) != LARGER || compare_x(q, b.xmax()) != SMALLER) {
-      return;
+      q = traits_.construct_point_2_object()(Algebraic_real_1(x), cv);
+    } else {
+      q = interior_point(cv);
+      if (compare_x(q, b.xmin()) != LARGER || compare_x(q, b.xmax()) != SMALLER) return;
     }
     if (compare_y(q, b.ymin()) == LARGER && compare_y(q, b.ymax()) == SMALLER)
       *out++ = Curve_or_point(cv);
