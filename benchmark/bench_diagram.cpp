@@ -1,10 +1,15 @@
-// Timed driver: the exact diagram for n sites, random or mesh-like, with one backend.
-//   bench_diagram [--backend algebraic|conic] [--input random|mesh] [--order file|random|morton] N...
+// Timed driver: the exact diagram for n sites, random or mesh-like, with one backend, either
+// at once (envelope) or by insertion into a loose diagram of the unit square (loose).
+//   bench_diagram [--backend algebraic|conic] [--input random|mesh] [--order file|random|morton]
+//                 [--method envelope|loose] N...
 //   bench_diagram --input mesh --write-sites FILE N    (the same sites in avd's format)
 // Sites lie in the unit square (coordinates and metric entries on a 2^-20 grid, see
 // site_sets.h), the diagram is computed in the unit square.
-// Prints one line per N: input, n, backend, seconds, V, E, F, orphans.
+// Prints one line per N: input, n, backend, seconds, V, E, F, orphans; for loose also the mean
+// time of the last tenth of the insertions (into a diagram of 0.9n-n sites), and the faces
+// searched and bisectors inserted per insertion.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
 
@@ -18,20 +23,46 @@
 
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
 
+typedef std::chrono::steady_clock Clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+template <class Diagram>
+void print(const std::string& input, const std::string& order, const std::string& method,
+           const Diagram& d, const char* name, double sec) {
+  std::cout << input << " " << order << " " << method << " n=" << d.sites().size() << " " << name
+            << " " << sec << " s  V " << d.arrangement().number_of_vertices() << " E "
+            << d.arrangement().number_of_edges() << " F " << d.arrangement().number_of_faces()
+            << " orphans " << d.orphans().size();
+}
+
 template <class Backend>
-void run(const std::string& input, const std::string& order, int n, const char* name) {
+void run(const std::string& input, const std::string& order, const std::string& method, int n,
+         const char* name) {
   namespace AV = CGAL::Anisotropic_Voronoi_2;
   std::vector<CGAL::Anisotropic_site_2<K>> s =
       input == "mesh" ? AV::jittered_grid_sites<K>(n, 1) : AV::random_sites<K>(n, 1, 100.0);
   if (order != "file") AV::reorder_sites<K>(s, order == "morton", 1);
-  const auto t0 = std::chrono::steady_clock::now();
-  const CGAL::Anisotropic_voronoi_diagram_2<K, Backend> d(
-      s.begin(), s.end(), K::Iso_rectangle_2(K::Point_2(0, 0), K::Point_2(1, 1)));
-  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << input << " " << order << " n=" << s.size() << " " << name << " " << sec << " s  V "
-            << d.arrangement().number_of_vertices() << " E " << d.arrangement().number_of_edges()
-            << " F " << d.arrangement().number_of_faces() << " orphans " << d.orphans().size()
-            << std::endl;
+  const K::Iso_rectangle_2 unit(K::Point_2(0, 0), K::Point_2(1, 1));
+  const auto t0 = Clock::now();
+  if (method == "loose") {
+    CGAL::Loose_anisotropic_voronoi_diagram_2<K, Backend> d(unit);
+    const std::size_t tail = s.size() - s.size() / 10;
+    Clock::time_point t1 = t0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (i == tail) t1 = Clock::now();
+      d.insert(s[i]);
+    }
+    const double sec = since(t0), last = since(t1) / double(s.size() - tail);
+    print(input, order, method, d, name, sec);
+    const auto& st = d.statistics();
+    std::cout << "  last tenth " << last * 1e3 << " ms/insertion (" << 1 / last
+              << " /s)  per insertion: faces searched " << double(st.faces_searched) / st.insertions
+              << " bisectors " << double(st.bisectors) / st.insertions << std::endl;
+  } else {
+    const CGAL::Anisotropic_voronoi_diagram_2<K, Backend> d(s.begin(), s.end(), unit);
+    print(input, order, method, d, name, since(t0));
+    std::cout << std::endl;
+  }
 }
 
 // k / 2^m written exactly in decimal (k 5^m / 10^m), so that avd reads back the same rational.
@@ -63,11 +94,12 @@ void write_sites(const std::string& input, int n, const std::string& file) {
 }
 
 int main(int argc, char** argv) {
-  std::string backend = "algebraic", input = "mesh", order = "file";
+  std::string backend = "algebraic", input = "mesh", order = "file", method = "envelope";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--backend") && i + 1 < argc) backend = argv[++i];
     else if (!std::strcmp(argv[i], "--input") && i + 1 < argc) input = argv[++i];
     else if (!std::strcmp(argv[i], "--order") && i + 1 < argc) order = argv[++i];
+    else if (!std::strcmp(argv[i], "--method") && i + 1 < argc) method = argv[++i];
     else if (!std::strcmp(argv[i], "--write-sites") && i + 2 < argc) {
       write_sites(input, std::atoi(argv[i + 2]), argv[i + 1]);
       return 0;
@@ -75,9 +107,10 @@ int main(int argc, char** argv) {
     else {
       const int n = std::atoi(argv[i]);
       if (backend == "algebraic")
-        run<CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>(input, order, n, "algebraic");
+        run<CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>(input, order, method, n,
+                                                                       "algebraic");
       else if (backend == "conic")
-        run<CGAL::Anisotropic_Voronoi_2::Conic_backend<K>>(input, order, n, "conic");
+        run<CGAL::Anisotropic_Voronoi_2::Conic_backend<K>>(input, order, method, n, "conic");
       else {
         std::cerr << "bench_diagram: unknown backend " << backend << "\n";
         return 2;

@@ -1,6 +1,7 @@
 // avd: the exact anisotropic Voronoi diagram of a site file, from the command line.
 // Exit status: 0 success, 1 bad input (file contents, missing file), 2 bad usage.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_sites.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/write_svg.h>
@@ -23,8 +24,11 @@ typedef std::chrono::steady_clock Clock;
 
 const char* const usage =
     "usage: avd SITES.txt [--box XMIN YMIN XMAX YMAX] [--backend algebraic|conic]\n"
-    "           [--svg FILE] [--isocontours] [--dual] [--locate POINTS.txt] [--method envelope]\n"
+    "           [--svg FILE] [--isocontours] [--dual] [--locate POINTS.txt]\n"
+    "           [--method envelope|loose]\n"
     "SITES.txt: one site `x y m11 m12 m22` per line, `#` starts a comment.\n"
+    "--method: envelope computes the true diagram at once (lower envelope); loose inserts\n"
+    "          the sites one by one, in file order, into a loose diagram (Section 8).\n"
     "--locate: prints, per point `x y` of POINTS.txt, the index of the site owning it (all\n"
     "          tied indices, comma-separated, on an arc or a vertex); the summary then goes\n"
     "          to stderr.\n";
@@ -34,7 +38,7 @@ struct Usage_error : std::runtime_error {
 };
 
 struct Options {
-  std::string sites, svg, locate, backend = "algebraic";
+  std::string sites, svg, locate, backend = "algebraic", method = "envelope";
   boost::optional<Box> box;
   bool isocontours = false, dual = false, help = false;
 };
@@ -65,8 +69,9 @@ Options parse_options(int argc, char** argv) {
       if (o.backend != "algebraic" && o.backend != "conic")
         throw Usage_error("unknown backend '" + o.backend + "' (available: algebraic, conic)");
     } else if (a == "--method") {
-      const std::string m = value(i);
-      if (m != "envelope") throw Usage_error("unknown method '" + m + "' (available: envelope)");
+      o.method = value(i);
+      if (o.method != "envelope" && o.method != "loose")
+        throw Usage_error("unknown method '" + o.method + "' (available: envelope, loose)");
     } else if (a == "--svg") {
       o.svg = value(i);
     } else if (a == "--locate") {
@@ -122,13 +127,10 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-template <class Backend>
-void run(const Options& o, const Input& in, Clock::time_point start) {
-  typedef CGAL::Anisotropic_voronoi_diagram_2<K, Backend> Diagram;
-  const Clock::time_point t0 = Clock::now();
-  const Diagram d(in.sites.begin(), in.sites.end(), in.box);
-  const double construction = seconds_since(t0);
-
+// Locates the points, writes the picture and prints the summary; the same for both methods.
+template <class Diagram>
+void report(const Options& o, const Input& in, const Diagram& d, double construction,
+            Clock::time_point start) {
   for (const Point& p : in.points) {
     const std::vector<std::size_t> owners = d.locate(p);
     for (std::size_t i = 0; i < owners.size(); ++i) std::cout << (i ? "," : "") << owners[i];
@@ -147,7 +149,8 @@ void run(const Options& o, const Input& in, Clock::time_point start) {
   std::ostream& s = o.locate.empty() ? std::cout : std::cerr;
   const auto& arr = d.arrangement();
   s << "sites:            " << in.sites.size() << " (" << o.sites << ")\n"
-    << "backend:          " << Backend::name() << "\n"
+    << "backend:          " << d.backend().name() << "\n"
+    << "method:           " << o.method << "\n"
     << "box:              [" << CGAL::to_double(in.box.xmin()) << ", "
     << CGAL::to_double(in.box.xmax()) << "] x [" << CGAL::to_double(in.box.ymin()) << ", "
     << CGAL::to_double(in.box.ymax()) << "]" << (o.box ? "" : " (default)") << "\n"
@@ -169,6 +172,25 @@ void run(const Options& o, const Input& in, Clock::time_point start) {
   if (!o.svg.empty()) s << "svg:              " << o.svg << "\n";
   s << std::fixed << std::setprecision(3) << "wall time:        " << seconds_since(start)
     << " s (construction " << construction << " s)\n";
+}
+
+template <class Backend>
+void run(const Options& o, const Input& in, Clock::time_point start) {
+  const Clock::time_point t0 = Clock::now();
+  if (o.method == "loose") {
+    CGAL::Loose_anisotropic_voronoi_diagram_2<K, Backend> d(in.box);
+    const std::size_t n = in.sites.size(), every = n >= 2000 ? n / 10 : n + 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      d.insert(in.sites[i]);
+      if ((i + 1) % every == 0)
+        std::cerr << "avd: inserted " << i + 1 << " of " << n << " sites, "
+                  << std::setprecision(1) << std::fixed << seconds_since(t0) << " s\n";
+    }
+    report(o, in, d, seconds_since(t0), start);
+  } else {
+    const CGAL::Anisotropic_voronoi_diagram_2<K, Backend> d(in.sites.begin(), in.sites.end(), in.box);
+    report(o, in, d, seconds_since(t0), start);
+  }
 }
 
 // CGAL's failure messages span several lines; the tool reports one.

@@ -15,6 +15,7 @@ endfunction()
 avd_add_test(test_geometry)
 avd_add_test(test_diagram)
 avd_add_test(test_io)
+avd_add_test(test_loose_diagram)
 target_compile_definitions(test_io PRIVATE AVD_IO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The avd tool on the small files of test/data, through avd_cli.cmake. The expected --locate
@@ -33,6 +34,11 @@ if(TARGET avd)
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=orphans: +1")
   avd_cli_test(locate_aniso_conic 0 "-DARGS=aniso.txt|--backend|conic|--locate|aniso_points.txt"
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=backend: +conic")
+  avd_cli_test(locate_square_loose 0 "-DARGS=square4.txt|--method|loose|--locate|square4_points.txt"
+               -DSTDOUT_FILE=square4.expected "-DSTDERR_REGEX=method: +loose.*dual triangles: +2")
+  avd_cli_test(svg_loose 0 "-DARGS=square4.txt|--method|loose|--svg|${out}/square4_loose.svg|--dual"
+               "-DSTDOUT_REGEX=wedged: +yes.*dual triangles: +2" -DSVG=${out}/square4_loose.svg
+               "-DSVG_REGEX=id=\"dual\"[^>]* d=\"M")
   avd_cli_test(locate_orphan 0 "-DARGS=orphan.txt|--box|-1|-2|4|2|--locate|orphan_points.txt"
                -DSTDOUT_FILE=orphan.expected "-DSTDERR_REGEX=orphans: +1")
   avd_cli_test(svg_dual 0
@@ -62,8 +68,8 @@ if(TARGET avd)
                "-DSTDERR_REGEX=^avd: .*x.svg.tmp: cannot open for writing")
   avd_cli_test(unknown_option 2 "-DARGS=square4.txt|--frobnicate"
                "-DSTDERR_REGEX=^avd: unknown option '--frobnicate'")
-  avd_cli_test(unknown_method 2 "-DARGS=square4.txt|--method|loose"
-               "-DSTDERR_REGEX=^avd: unknown method 'loose'")
+  avd_cli_test(unknown_method 2 "-DARGS=square4.txt|--method|voronoi"
+               "-DSTDERR_REGEX=^avd: unknown method 'voronoi'")
   avd_cli_test(unknown_backend 2 "-DARGS=square4.txt|--backend|exotic"
                "-DSTDERR_REGEX=^avd: unknown backend 'exotic'")
   avd_cli_test(bad_box 2 "-DARGS=square4.txt|--box|0|0|1|1e"

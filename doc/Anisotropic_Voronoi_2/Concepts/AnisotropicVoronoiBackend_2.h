@@ -102,6 +102,13 @@ An approximation of `p` in double, for drawing and reporting only.
 std::pair<double, double> to_double(const Point_2& p) const;
 
 /*!
+Intervals certified to contain the coordinates of `p`. The loose diagram filters with them
+(which faces a new site can reach), so they must enclose the exact values; tightness only
+affects speed.
+*/
+std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const;
+
+/*!
 The four sides of `b` as \f$ x \f$-monotone curves, each with the side of it where the box
 lies: `ON_POSITIVE_SIDE` if the box is above a horizontal side or to the left of a vertical
 one, `ON_NEGATIVE_SIDE` otherwise (the convention of `Construct_projected_boundary_2` in

@@ -7,6 +7,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
 #include <CGAL/CORE_BigInt.h>
 #include <CGAL/Arr_algebraic_segment_traits_2.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Iso_rectangle_2.h>
 
 #include <boost/variant.hpp>
@@ -64,6 +65,17 @@ public:
   }
 
   std::pair<double, double> to_double(const Point_2& p) const { return p.to_double(); }
+
+  /// Intervals certified to contain the coordinates of p (from approximations to 2^-53).
+  std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const {
+    const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
+    const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), 53);
+    const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), 53);
+    auto hull = [](const std::pair<Bound, Bound>& b) {
+      return Interval_nt<>(CGAL::to_interval(b.first).first, CGAL::to_interval(b.second).second);
+    };
+    return {{hull(x), hull(y)}};
+  }
 
   /// The four sides of the box, each with the side of it where the box lies
   /// (ON_POSITIVE_SIDE: above a horizontal side, left of a vertical one).

@@ -9,6 +9,7 @@
 #include <CGAL/Arr_conic_traits_2.h>
 #include <CGAL/CORE_algebraic_number_traits.h>
 #include <CGAL/Cartesian.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Iso_rectangle_2.h>
 
 #include <boost/optional.hpp>
@@ -112,6 +113,11 @@ public:
 
   std::pair<double, double> to_double(const Point_2& p) const {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+  }
+
+  /// Intervals certified to contain the coordinates of p.
+  std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const {
+    return {{Interval_nt<>(CGAL::to_interval(p.x())), Interval_nt<>(CGAL::to_interval(p.y()))}};
   }
 
   /// The four sides of the box, each with the side of it where the box lies

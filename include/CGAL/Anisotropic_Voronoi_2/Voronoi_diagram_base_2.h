@@ -1,0 +1,348 @@
+// The queries shared by the true diagram (Sections 3-5) and the loose diagram (Section 7):
+// both are an arrangement whose bounded faces each name one owning site.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_VORONOI_DIAGRAM_BASE_2_H
+#define CGAL_ANISOTROPIC_VORONOI_2_VORONOI_DIAGRAM_BASE_2_H
+
+#include <CGAL/Anisotropic_voronoi_traits_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Env_paraboloid_traits_3.h>
+#include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Arr_trapezoid_ric_point_location.h>
+#include <CGAL/envelope_3.h>
+
+#include <boost/optional.hpp>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * The part common to `CGAL::Anisotropic_voronoi_diagram_2` and
+ * `CGAL::Loose_anisotropic_voronoi_diagram_2`: the sites, the box and an `Arrangement_2` of
+ * exact curves (an `Envelope_diagram_2`) in which every face inside the box stores the
+ * paraboloid of the one site that owns it. Every query below reads only these face owners,
+ * so it means the same for both diagrams: the owners of an edge or a vertex are the owners
+ * of the faces around it.
+ */
+template <class K, class Backend>
+class Voronoi_diagram_base_2 {
+public:
+  typedef K Kernel;
+  typedef typename K::FT FT;
+  typedef typename K::Point_2 Point_2;
+  typedef typename K::Iso_rectangle_2 Box_2;
+  typedef Anisotropic_voronoi_traits_2<K> Geom_traits;
+  typedef typename Geom_traits::Site_2 Site_2;
+  typedef typename Geom_traits::Metric_2 Metric_2;
+  typedef Env_paraboloid_traits_3<Backend, K> Envelope_traits;
+  /// The arrangement: its faces inside the box store their owner's paraboloid.
+  typedef Envelope_diagram_2<Envelope_traits> Arrangement_2;
+  typedef typename Arrangement_2::Point_2 Arr_point_2;
+  typedef typename Arrangement_2::X_monotone_curve_2 Arr_curve_2;
+  typedef typename Arrangement_2::Vertex_const_handle Vertex_const_handle;
+  typedef typename Arrangement_2::Halfedge_const_handle Halfedge_const_handle;
+  typedef typename Arrangement_2::Face_const_handle Face_const_handle;
+
+  /// What keeps the dual from being a triangulation (Theorem 7), as found by wedge_report().
+  struct Wedge_report {
+    std::vector<Halfedge_const_handle> unwedged_arcs;
+    std::vector<Vertex_const_handle> unwedged_vertices;
+    std::vector<Face_const_handle> orphans;
+    bool holds() const {
+      return unwedged_arcs.empty() && unwedged_vertices.empty() && orphans.empty();
+    }
+  };
+
+  const std::vector<Site_2>& sites() const { return sites_; }
+  const Box_2& box() const { return box_; }
+  const Arrangement_2& arrangement() const { return *arr_; }
+  const Backend& backend() const { return traits_->backend(); }
+  /// The traits object of the arrangement (shared by copies of the arrangement).
+  const std::shared_ptr<Envelope_traits>& envelope_traits() const { return traits_; }
+
+  /// The box of the sites enlarged on every side by a quarter of its larger extent (by 1 for a
+  /// single site).
+  static Box_2 default_box(const std::vector<Site_2>& s) {
+    FT x0 = s[0].point.x(), x1 = x0, y0 = s[0].point.y(), y1 = y0;
+    for (const Site_2& v : s) {
+      x0 = (std::min)(x0, v.point.x()); x1 = (std::max)(x1, v.point.x());
+      y0 = (std::min)(y0, v.point.y()); y1 = (std::max)(y1, v.point.y());
+    }
+    FT m = (std::max)(x1 - x0, y1 - y0) / 4;
+    if (m == 0) m = 1;
+    return Box_2(Point_2(x0 - m, y0 - m), Point_2(x1 + m, y1 + m));
+  }
+
+  /// Does the face lie inside the box (and so have an owner)?
+  static bool has_owner(Face_const_handle f) { return f->number_of_surfaces() > 0; }
+
+  /// The owner of a face inside the box. Precondition: has_owner(f).
+  static std::size_t owner(Face_const_handle f) {
+    CGAL_precondition(has_owner(f));
+    return f->surfaces_begin()->index;
+  }
+
+  /// Indices (sorted) of the sites owning a face, or the faces around an edge or a vertex.
+  std::vector<std::size_t> owners(Face_const_handle f) const {
+    return has_owner(f) ? std::vector<std::size_t>{owner(f)} : std::vector<std::size_t>{};
+  }
+  std::vector<std::size_t> owners(Halfedge_const_handle h) const {
+    std::vector<std::size_t> r;
+    for (Face_const_handle f : {h->face(), h->twin()->face()})
+      if (has_owner(f)) r.push_back(owner(f));
+    return sorted_unique(r);
+  }
+  std::vector<std::size_t> owners(Vertex_const_handle v) const {
+    std::vector<std::size_t> r;
+    if (v->is_isolated()) return owners(v->face());
+    auto c = v->incident_halfedges(), start = c;
+    do {
+      if (has_owner(c->face())) r.push_back(owner(c->face()));
+    } while (++c != start);
+    return sorted_unique(r);
+  }
+
+  /// Faces inside the box (the Voronoi 2-faces).
+  std::vector<Face_const_handle> voronoi_faces() const {
+    std::vector<Face_const_handle> r;
+    for (auto f = arr_->faces_begin(); f != arr_->faces_end(); ++f)
+      if (has_owner(f)) r.push_back(f);
+    return r;
+  }
+
+  /// A 2-face that does not contain its site (Section 3).
+  bool is_orphan(Face_const_handle f) const { return has_owner(f) && !home_faces().count(f); }
+
+  std::vector<Face_const_handle> orphans() const {
+    std::vector<Face_const_handle> r;
+    for (Face_const_handle f : voronoi_faces())
+      if (is_orphan(f)) r.push_back(f);
+    return r;
+  }
+
+  /// Is the vertex on the boundary of the box?
+  bool on_box_boundary(Vertex_const_handle v) const {
+    // On the line x = c (coord 0) or y = c (coord 1): the linear form vanishes at the point.
+    auto on = [&](const FT& c, int coord) {
+      return backend().sign_at({FT(0), FT(0), FT(0), FT(coord == 0), FT(coord == 1), -c},
+                               v->point()) == ZERO;
+    };
+    return on(box_.xmin(), 0) || on(box_.xmax(), 0) || on(box_.ymin(), 1) || on(box_.ymax(), 1);
+  }
+
+  /// Is the edge one of the pieces of the box sides?
+  static bool on_box_boundary(Halfedge_const_handle e) {
+    return !has_owner(e->face()) || !has_owner(e->twin()->face());
+  }
+
+  /// Voronoi vertices: vertices strictly inside the box around which three or more sites own
+  /// faces.
+  std::vector<Vertex_const_handle> voronoi_vertices() const {
+    std::vector<Vertex_const_handle> r;
+    for (auto v = arr_->vertices_begin(); v != arr_->vertices_end(); ++v)
+      if (owners(Vertex_const_handle(v)).size() >= 3 && !on_box_boundary(Vertex_const_handle(v)))
+        r.push_back(v);
+    return r;
+  }
+
+  /// Voronoi arcs: edges inside the box (not on its sides), one halfedge each.
+  std::vector<Halfedge_const_handle> voronoi_arcs() const {
+    std::vector<Halfedge_const_handle> r;
+    for (auto e = arr_->edges_begin(); e != arr_->edges_end(); ++e)
+      if (!on_box_boundary(Halfedge_const_handle(e))) r.push_back(e);
+    return r;
+  }
+
+  /*!
+   * The sites whose cells contain p, by point location in the arrangement: one index inside a
+   * face, all tied sites on an arc or a vertex. Throws Invalid_site_error outside the box.
+   */
+  std::vector<std::size_t> locate(const Point_2& p) const {
+    if (box_.has_on_unbounded_side(p)) throw Invalid_site_error("point outside the box");
+    return visit(locate_exact(p), [this](auto h) { return owners(h); });
+  }
+
+  /// The face whose interior contains p; none when p lies on an arc or a vertex.
+  boost::optional<Face_const_handle> locate_face(const Point_2& p) const {
+    if (box_.has_on_unbounded_side(p)) throw Invalid_site_error("point outside the box");
+    const typename Location::Type obj = locate_exact(p);
+    if (const Face_const_handle* f = Location::template assign<Face_const_handle>(&obj)) return *f;
+    return boost::none;
+  }
+
+  /*!
+   * Checks Definition 3 on every Voronoi arc and vertex and lists the orphans. An arc owned by
+   * u and v is wedged iff one interior point is in wedge(u,v) and neither line bounding the
+   * wedge meets its interior; a vertex is wedged iff it lies in the wedge of every pair of its
+   * owners (signs of linear forms at an algebraic point).
+   */
+  Wedge_report wedge_report() const {
+    Wedge_report r;
+    const Backend& b = backend();
+    typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
+    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
+    for (Halfedge_const_handle e : voronoi_arcs()) {
+      const std::vector<std::size_t> o = owners(e);
+      const Arr_point_2 q = b.interior_point(e->curve());
+      bool ok = true;
+      for_each_pair(o, [&](std::size_t i, std::size_t j) {
+        const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
+        ok = ok && in_wedge(sites_[i], sites_[j], q);
+        for (const auto& l : wedge_lines(sites_[i], sites_[j]))
+          ok = ok && !b.line_meets_interior(l, e->curve(), f);
+      });
+      if (!ok) r.unwedged_arcs.push_back(e);
+    }
+    for (Vertex_const_handle v : voronoi_vertices())
+      if (!is_wedged(v)) r.unwedged_vertices.push_back(v);
+    r.orphans = orphans();
+    return r;
+  }
+
+  /// Is the point of v inside wedge(u,w) for every pair u, w of its owners?
+  bool is_wedged(Vertex_const_handle v) const {
+    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
+    bool ok = true;
+    for_each_pair(owners(v), [&](std::size_t i, std::size_t j) {
+      ok = ok && in_wedge(sites_[i], sites_[j], v->point());
+    });
+    return ok;
+  }
+
+  /// The owners of the cells around a Voronoi vertex, counterclockwise, each once.
+  std::vector<std::size_t> owners_around(Vertex_const_handle v) const {
+    std::vector<std::size_t> r;
+    auto c = v->incident_halfedges(), start = c;
+    do { // incident halfedges point into v and go clockwise; their faces are then ccw-ordered
+      if (has_owner(c->face())) {
+        const std::size_t o = owner(c->face());
+        if (r.empty() || r.back() != o) r.push_back(o);
+      }
+    } while (--c != start);
+    if (r.size() > 1 && r.front() == r.back()) r.pop_back();
+    return r;
+  }
+
+  /*!
+   * When wedge_report() holds, the dual of the diagram in the box (Theorem 7): one
+   * counterclockwise triangle (site indices) per Voronoi vertex of degree three, a fan over the
+   * convex polygon of a vertex of higher degree. Vertices on the box sides are cut away, so
+   * the triangles are those whose dual vertex lies inside the box. Otherwise none.
+   */
+  boost::optional<std::vector<std::array<std::size_t, 3>>> dual_triangulation() const {
+    if (!wedge_report().holds()) return boost::none;
+    std::vector<std::array<std::size_t, 3>> t;
+    for (Vertex_const_handle v : voronoi_vertices()) {
+      const std::vector<std::size_t> o = owners_around(v);
+      for (std::size_t i = 1; i + 1 < o.size(); ++i) t.push_back({{o[0], o[i], o[i + 1]}});
+    }
+    return t;
+  }
+
+protected:
+  // Point location works on the arrangement the envelope diagram derives from.
+  typedef typename Arrangement_2::Arrangement Base_arrangement;
+  typedef Arr_trapezoid_ric_point_location<Base_arrangement> Point_location;
+  typedef Arr_point_location_result<Base_arrangement> Location;
+
+  explicit Voronoi_diagram_base_2(const Box_2& box) : box_(box) {
+    if (!(box_.xmin() < box_.xmax()) || !(box_.ymin() < box_.ymax()))
+      throw Invalid_site_error("the bounding box is empty");
+    traits_ = std::make_shared<Envelope_traits>(box_);
+    arr_ = std::make_unique<Arrangement_2>(traits_.get());
+  }
+
+  /// Attaches point location once the arrangement exists; it then follows every change.
+  void attach_point_location() {
+    pl_ = std::make_unique<Point_location>(static_cast<Base_arrangement&>(*arr_));
+  }
+
+  typename Location::Type locate_exact(const Point_2& p) const {
+    return pl_->locate(backend().point(p.x(), p.y()));
+  }
+
+  /// Calls f on the face, halfedge or vertex that a location result holds.
+  template <class F>
+  static auto visit(const typename Location::Type& obj, F f) {
+    if (const Face_const_handle* h = Location::template assign<Face_const_handle>(&obj)) return f(*h);
+    if (const Halfedge_const_handle* h = Location::template assign<Halfedge_const_handle>(&obj))
+      return f(*h);
+    return f(*Location::template assign<Vertex_const_handle>(&obj));
+  }
+
+  /// The faces owned by site i that the site lies in or on the boundary of.
+  std::vector<Face_const_handle> faces_at_site(std::size_t i) const {
+    std::vector<Face_const_handle> r;
+    const typename Location::Type obj = locate_exact(sites_[i].point);
+    if (const Face_const_handle* f = Location::template assign<Face_const_handle>(&obj)) {
+      r.push_back(*f);
+    } else if (const Halfedge_const_handle* h = Location::template assign<Halfedge_const_handle>(&obj)) {
+      r = {(*h)->face(), (*h)->twin()->face()};
+    } else {
+      auto c = (*Location::template assign<Vertex_const_handle>(&obj))->incident_halfedges(), s = c;
+      do r.push_back(c->face()); while (++c != s);
+    }
+    r.erase(std::remove_if(r.begin(), r.end(), [i](Face_const_handle f) {
+              return !has_owner(f) || owner(f) != i;
+            }), r.end());
+    return r;
+  }
+
+  /// Throws unless a site with index i could join the diagram (inside the box, not at the point
+  /// of another site: `taken` holds the points of the others).
+  void check_new_site(const Site_2& s, std::size_t i, const std::map<Point_2, std::size_t>& taken) const {
+    if (box_.has_on_unbounded_side(s.point))
+      throw Invalid_site_error("site " + std::to_string(i) + " lies outside the box");
+    const auto it = taken.find(s.point);
+    if (it != taken.end())
+      throw Duplicate_site_error("sites " + std::to_string(it->second) + " and " +
+                                 std::to_string(i) + " are at the same point");
+  }
+
+  /// Forget what was derived from the arrangement (after it changed).
+  void invalidate() { home_.reset(); }
+
+  std::vector<Site_2> sites_;
+  Box_2 box_;
+  std::shared_ptr<Envelope_traits> traits_;
+  std::unique_ptr<Arrangement_2> arr_;
+  std::unique_ptr<Point_location> pl_;
+
+private:
+  // A face is home to its site if it contains it (or, for a site on the boundary of its cell,
+  // has it on its boundary).
+  const std::set<Face_const_handle>& home_faces() const {
+    if (!home_) {
+      home_.emplace();
+      for (std::size_t i = 0; i < sites_.size(); ++i)
+        for (Face_const_handle f : faces_at_site(i)) home_->insert(f);
+    }
+    return *home_;
+  }
+
+  static std::vector<std::size_t> sorted_unique(std::vector<std::size_t> r) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    return r;
+  }
+
+  template <class F>
+  static void for_each_pair(const std::vector<std::size_t>& o, F f) {
+    for (std::size_t i = 0; i < o.size(); ++i)
+      for (std::size_t j = i + 1; j < o.size(); ++j) f(o[i], o[j]);
+  }
+
+  mutable boost::optional<std::set<Face_const_handle>> home_;
+};
+
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif

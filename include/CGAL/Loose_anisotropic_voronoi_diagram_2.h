@@ -1,0 +1,364 @@
+// The loose anisotropic Voronoi diagram of Section 7, built by the local incremental
+// insertion of Section 8.
+#ifndef CGAL_LOOSE_ANISOTROPIC_VORONOI_DIAGRAM_2_H
+#define CGAL_LOOSE_ANISOTROPIC_VORONOI_DIAGRAM_2_H
+
+#include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
+#include <CGAL/Arr_observer.h>
+
+#include <deque>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * A loose anisotropic Voronoi diagram (Section 7): a subdivision of the box into faces, each
+ * owned by one site, such that every site owns exactly one face that contains it and the
+ * owners' paraboloids form a continuous surface. Other faces of a site (orphans) may remain.
+ * It grows by insert(), the three steps of Section 8: locate the new site s; find the faces G
+ * that the face f of s's paraboloid below the current surface meets, by a search across
+ * shared edges that crosses an edge only if s may be nearer than the edge's owners somewhere
+ * on it; overlay f with G by inserting, for each owner u of G, the bisector of s and u clipped
+ * to a box around u's faces in G; give f to s and remove the edges and vertices that became
+ * redundant. The search and the clipping boxes are decided with certified intervals; every
+ * decision that shapes the diagram is exact.
+ *
+ * The queries are those of `Anisotropic_Voronoi_2::Voronoi_diagram_base_2`, as for the true
+ * diagram `CGAL::Anisotropic_voronoi_diagram_2`, of which a loose diagram can be a copy.
+ */
+template <class K = Simple_cartesian<Gmpq>,
+          class Backend = Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>
+class Loose_anisotropic_voronoi_diagram_2
+  : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend> {
+  typedef Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend> Base;
+  typedef typename Base::Base_arrangement Base_arrangement;
+  typedef typename Base_arrangement::Face_handle Face_handle;
+  typedef typename Base_arrangement::Halfedge_handle Halfedge_handle;
+  typedef typename Base_arrangement::Vertex_handle Vertex_handle;
+  typedef Anisotropic_Voronoi_2::Paraboloid_3<K> Paraboloid;
+  typedef Anisotropic_Voronoi_2::internal::Interval_box Interval_box;
+  typedef Anisotropic_Voronoi_2::internal::Interval Interval;
+
+public:
+  typedef typename Base::Site_2 Site_2;
+  typedef typename Base::Box_2 Box_2;
+  typedef typename Base::Point_2 Point_2;
+  typedef typename Base::Face_const_handle Face_const_handle;
+
+  /// Work counters, summed over all insertions (for benchmarks and tests).
+  struct Statistics {
+    std::size_t insertions = 0;
+    std::size_t faces_searched = 0; ///< faces in the sets G
+    std::size_t bisectors = 0;      ///< bisector curves built and inserted
+    std::size_t faces_merged = 0;   ///< faces given to new sites
+  };
+
+  /// An empty diagram of `box`: one face without owner, which the first site takes whole.
+  explicit Loose_anisotropic_voronoi_diagram_2(const Box_2& box) : Base(box) {
+    for (const auto& side : this->backend().box_sides(box))
+      CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), side.first);
+    attach();
+  }
+
+  /// A copy of a true diagram (Section 9 starts from the diagram of the input vertices).
+  explicit Loose_anisotropic_voronoi_diagram_2(const Anisotropic_voronoi_diagram_2<K, Backend>& d)
+    : Base(d.box()) {
+    this->arr_->assign(d.arrangement()); // which then uses d's traits object: share it
+    this->traits_ = d.envelope_traits();
+    this->sites_ = d.sites();
+    for (std::size_t i = 0; i < this->sites_.size(); ++i) taken_.emplace(this->sites_[i].point, i);
+    attach();
+  }
+
+  Loose_anisotropic_voronoi_diagram_2(const Loose_anisotropic_voronoi_diagram_2&) = delete;
+  Loose_anisotropic_voronoi_diagram_2& operator=(const Loose_anisotropic_voronoi_diagram_2&) = delete;
+
+  ~Loose_anisotropic_voronoi_diagram_2() { observer_.detach(); }
+
+  const Statistics& statistics() const { return stats_; }
+
+  /*!
+   * Inserts s and returns its index. Throws Anisotropic_Voronoi_2::Invalid_site_error for a
+   * site outside the box and Anisotropic_Voronoi_2::Duplicate_site_error for one at the point
+   * of another site; the diagram is then unchanged. (A metric that is not positive definite
+   * cannot become a Site_2: its constructor throws Invalid_metric_error.)
+   */
+  std::size_t insert(const Site_2& s) { return insert_from(s, boost::none); }
+
+  /// The same, when the face that contains s (in its interior or on its boundary) is known,
+  /// as a mesher knows it; the point location is then skipped.
+  std::size_t insert(const Site_2& s, Face_const_handle hint) { return insert_from(s, hint); }
+
+private:
+  typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
+
+  // Keeps the owner of a face that an inserted curve splits, and records the new faces.
+  struct Split_observer : Arr_observer<Base_arrangement> {
+    std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
+    std::vector<Face_handle>* created = nullptr;
+    void after_split_face(Face_handle f, Face_handle nf, bool) override {
+      nf->set_data(f->surfaces_begin(), f->surfaces_end());
+      if (searched && searched->count(f)) searched->insert(nf);
+      if (created) created->push_back(nf);
+    }
+  };
+
+  void attach() {
+    observer_.attach(static_cast<Base_arrangement&>(*this->arr_));
+    this->attach_point_location();
+  }
+
+  std::size_t insert_from(const Site_2& s, boost::optional<Face_const_handle> hint) {
+    const std::size_t n = this->sites_.size();
+    this->check_new_site(s, n, taken_);
+    const Paraboloid ps{n, s, this->box_};
+
+    // Step 1: the faces G that f may meet.
+    std::set<Face_handle> searched;
+    std::deque<Face_handle> queue;
+    for (Face_handle g : faces_at(s, hint))
+      if (searched.insert(g).second) queue.push_back(g);
+    while (!queue.empty()) {
+      const Face_handle g = queue.front();
+      queue.pop_front();
+      for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
+        const Face_handle g2 = h->twin()->face();
+        if (!g2->is_unbounded() && !searched.count(g2) && may_be_nearer(ps, h) &&
+            searched.insert(g2).second)
+          queue.push_back(g2);
+      });
+    }
+    stats_.faces_searched += searched.size();
+
+    // Step 2: overlay. For each owner u in G, the bisector of s and u in a box around u's
+    // faces of G: then d_s - d_u has one sign on every face that G splits into.
+    std::map<std::size_t, Interval_box> around;
+    for (Face_handle g : searched) {
+      if (!this->has_owner(g)) continue;
+      for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
+        const Interval_box b = edge_box(h);
+        auto it = around.find(this->owner(g));
+        if (it == around.end()) around.emplace(this->owner(g), b);
+        else it->second = it->second.join(b);
+      });
+    }
+    std::vector<Face_handle> created;
+    observer_.searched = &searched;
+    observer_.created = &created;
+    for (const auto& ub : around) {
+      std::vector<typename Backend::Curve_or_point> parts;
+      this->backend().clip_to_box(bisector(ps, ub.first), clip_box(ub.second),
+                                  std::back_inserter(parts));
+      for (const auto& part : parts)
+        if (const auto* cv = boost::get<typename Base::Arr_curve_2>(&part)) {
+          CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, *this->pl_);
+          ++stats_.bisectors;
+        }
+    }
+    observer_.searched = nullptr;
+    observer_.created = nullptr;
+
+    // Step 3: f is the component, around s, of the faces of G where s is nearer, connected
+    // across edges where s is nearer too. Give it to s.
+    Sign_cache cache;
+    std::vector<Face_handle> f;
+    std::set<Face_handle> in_f;
+    for (Face_handle g : faces_at(s, boost::none))
+      if (in_f.insert(g).second) f.push_back(g);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      for_each_boundary_halfedge(f[i], [&](Halfedge_handle h) {
+        const Face_handle g2 = h->twin()->face();
+        if (searched.count(g2) && !in_f.count(g2) && edge_sign(ps, h, f[i], cache) == NEGATIVE &&
+            face_sign(ps, g2, cache) == NEGATIVE) {
+          in_f.insert(g2);
+          f.push_back(g2);
+        }
+      });
+    for (Face_handle g : f) g->set_data(ps);
+    stats_.faces_merged += f.size();
+    remove_redundant(searched, created);
+
+    this->sites_.push_back(s);
+    taken_.emplace(s.point, n);
+    this->invalidate();
+    ++stats_.insertions;
+    return n;
+  }
+
+  // The bounded faces at the point of s: the one containing it, or those around the edge or
+  // vertex it lies on.
+  std::vector<Face_handle> faces_at(const Site_2& s, boost::optional<Face_const_handle> hint) const {
+    std::vector<Face_handle> r;
+    auto add = [&](Face_const_handle f) {
+      if (!f->is_unbounded()) r.push_back(this->arr_->non_const_handle(f));
+    };
+    if (hint) {
+      add(*hint);
+      return r;
+    }
+    typedef typename Base::Location Location;
+    const typename Location::Type obj = this->locate_exact(s.point);
+    if (const auto* f = Location::template assign<Face_const_handle>(&obj)) {
+      add(*f);
+    } else if (const auto* h = Location::template assign<typename Base::Halfedge_const_handle>(&obj)) {
+      add((*h)->face());
+      add((*h)->twin()->face());
+    } else {
+      auto c = (*Location::template assign<typename Base::Vertex_const_handle>(&obj))->incident_halfedges();
+      auto start = c;
+      do add(c->face()); while (++c != start);
+    }
+    return r;
+  }
+
+  template <class F>
+  static void for_each_boundary_halfedge(Face_handle g, F f) {
+    auto ccb = [&](typename Base_arrangement::Ccb_halfedge_circulator c) {
+      auto start = c;
+      do f(Halfedge_handle(c)); while (++c != start);
+    };
+    if (!g->is_unbounded()) ccb(g->outer_ccb());
+    for (auto it = g->inner_ccbs_begin(); it != g->inner_ccbs_end(); ++it) ccb(*it);
+  }
+
+  typename Base::Geom_traits::Conic_coefficients bisector(const Paraboloid& a, std::size_t u) const {
+    return Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_});
+  }
+
+  // A certified box around the edge of h. An edge between faces owned by u and v lies on
+  // their bisector; the other edges (box sides) are segments.
+  Interval_box edge_box(Halfedge_handle h) const {
+    const auto p = this->backend().to_interval(h->source()->point());
+    const auto q = this->backend().to_interval(h->target()->point());
+    const Interval_box a{p[0], p[1]}, b{q[0], q[1]};
+    const Face_handle f = h->face(), g = h->twin()->face();
+    if (!this->has_owner(f) || !this->has_owner(g)) return a.join(b);
+    if (this->owner(f) == this->owner(g)) { // not left by insert(); the whole box is safe
+      const Box_2& B = this->box_;
+      using Anisotropic_Voronoi_2::internal::interval;
+      return {Interval(interval(B.xmin()).inf(), interval(B.xmax()).sup()),
+              Interval(interval(B.ymin()).inf(), interval(B.ymax()).sup())};
+    }
+    return Anisotropic_Voronoi_2::internal::conic_arc_box(
+        bisector(Paraboloid{this->owner(f), this->sites_[this->owner(f)], this->box_},
+                 this->owner(g)),
+        a, b, this->backend().is_vertical(h->curve()));
+  }
+
+  // Can s be nearer than the owner of h's face somewhere on h's edge? (false only if certain)
+  bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h) const {
+    if (!this->has_owner(h->face())) return true;
+    return Anisotropic_Voronoi_2::internal::evaluate(bisector(ps, this->owner(h->face())),
+                                                     edge_box(h)).inf() <= 0;
+  }
+
+  // The rational box a clipping box of doubles stands for, inside the diagram's box.
+  Box_2 clip_box(const Interval_box& b) const {
+    const Box_2& B = this->box_;
+    return Box_2(Point_2((std::max)(typename K::FT(b.x.inf()), B.xmin()),
+                         (std::max)(typename K::FT(b.y.inf()), B.ymin())),
+                 Point_2((std::min)(typename K::FT(b.x.sup()), B.xmax()),
+                         (std::min)(typename K::FT(b.y.sup()), B.ymax())));
+  }
+
+  // Sign of d_s - d_u at a vertex, u being the owner of a face around it.
+  Sign vertex_sign(const Paraboloid& ps, Vertex_handle v, std::size_t u, Sign_cache& cache) const {
+    const auto key = std::make_pair(static_cast<const void*>(&*v), u);
+    auto it = cache.find(key);
+    if (it == cache.end())
+      it = cache.emplace(key, this->backend().sign_at(bisector(ps, u), v->point())).first;
+    return it->second;
+  }
+
+  // Sign of d_s - d_owner on a face of G after the overlay (it has one sign there): at a
+  // vertex of its boundary where it is not zero, else along an edge, else just beside one
+  // that lies on the bisector.
+  Sign face_sign(const Paraboloid& ps, Face_handle g, Sign_cache& cache) const {
+    if (!this->has_owner(g)) return NEGATIVE;
+    const std::size_t u = this->owner(g);
+    Sign r = ZERO;
+    for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
+      if (r == ZERO) r = vertex_sign(ps, h->target(), u, cache);
+    });
+    if (r != ZERO) return r;
+    const Paraboloid pu{u, this->sites_[u], this->box_};
+    const Halfedge_handle h = g->is_unbounded() ? *g->inner_ccbs_begin() : g->outer_ccb();
+    r = Sign(this->traits_->compare_z_at_xy_3_object()(h->curve(), ps, pu));
+    if (r != ZERO) return r;
+    return h->direction() == ARR_LEFT_TO_RIGHT
+               ? Sign(this->traits_->compare_z_at_xy_above_3_object()(h->curve(), ps, pu))
+               : Sign(this->traits_->compare_z_at_xy_below_3_object()(h->curve(), ps, pu));
+  }
+
+  // Sign of d_s - d_owner(g) in the interior of the edge of h (g is one of its faces): it has
+  // one sign there, that of an end where it is not zero.
+  Sign edge_sign(const Paraboloid& ps, Halfedge_handle h, Face_handle g, Sign_cache& cache) const {
+    if (!this->has_owner(g)) return NEGATIVE;
+    const std::size_t u = this->owner(g);
+    for (Vertex_handle v : {h->source(), h->target()}) {
+      const Sign r = vertex_sign(ps, v, u, cache);
+      if (r != ZERO) return r;
+    }
+    return Sign(this->traits_->compare_z_at_xy_3_object()(
+        h->curve(), ps, Paraboloid{u, this->sites_[u], this->box_}));
+  }
+
+  // Removes the edges with one owner on both sides among the faces the insertion touched,
+  // with the vertices this leaves isolated, and merges the edges at a vertex of degree two
+  // when they form one curve.
+  void remove_redundant(const std::set<Face_handle>& searched, const std::vector<Face_handle>& created) {
+    Base_arrangement& arr = *this->arr_;
+    std::set<Halfedge_handle> edges;
+    auto collect = [&](Face_handle g) {
+      for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
+        const Face_handle a = h->face(), b = h->twin()->face();
+        if (this->has_owner(a) && this->has_owner(b) && this->owner(a) == this->owner(b))
+          edges.insert(&*h < &*h->twin() ? h : h->twin());
+      });
+    };
+    for (Face_handle g : searched) collect(g);
+    for (Face_handle g : created) collect(g);
+    // remove_edge() also removes the ends it leaves isolated (the trapezoidal map of the point
+    // location does not survive isolated vertices); track the ends that survive.
+    std::set<Vertex_handle> ends;
+    for (Halfedge_handle e : edges) {
+      for (Vertex_handle v : {e->source(), e->target()}) {
+        if (v->degree() == 1) ends.erase(v);
+        else ends.insert(v);
+      }
+      arr.remove_edge(e);
+    }
+    // Two edges on one curve through a vertex of degree two become one. The point location
+    // (CGAL 5.5's trapezoidal map) fails on merge_edge(), so the two edges are removed and the
+    // merged curve inserted between their other ends; the faces on its sides keep their owners.
+    const auto& traits = *this->traits_;
+    for (Vertex_handle v : ends) {
+      if (v->degree() != 2) continue;
+      const Halfedge_handle a = v->incident_halfedges(), b = std::next(v->incident_halfedges());
+      if (!traits.are_mergeable_2_object()(a->curve(), b->curve())) continue;
+      typename Base::Arr_curve_2 c;
+      traits.merge_2_object()(a->curve(), b->curve(), c);
+      const std::vector<Paraboloid> left(a->face()->surfaces_begin(), a->face()->surfaces_end()),
+          right(a->twin()->face()->surfaces_begin(), a->twin()->face()->surfaces_end());
+      const Vertex_handle from = a->source(), to = b->source();
+      arr.remove_edge(a, false, false);
+      arr.remove_edge(b, false, true);
+      const Halfedge_handle h = arr.insert_at_vertices(c, from, to);
+      h->face()->set_data(left.begin(), left.end());
+      h->twin()->face()->set_data(right.begin(), right.end());
+    }
+  }
+
+  std::map<Point_2, std::size_t> taken_;
+  Split_observer observer_;
+  Statistics stats_;
+};
+
+} // namespace CGAL
+
+#endif

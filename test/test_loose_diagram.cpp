@@ -1,0 +1,239 @@
+// The loose diagram (Sections 7-8) against the true diagram of the same sites, after every
+// insertion, and its definition checked exactly: one home face per site, one owner per face,
+// arcs and vertices on the bisectors of their owners.
+#include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
+typedef CGAL::Anisotropic_voronoi_diagram_2<K> Diagram;
+typedef CGAL::Loose_anisotropic_voronoi_diagram_2<K> Loose;
+typedef Loose::Site_2 Site;
+typedef Loose::Metric_2 Metric;
+typedef K::Point_2 Point;
+typedef K::FT FT;
+typedef K::Iso_rectangle_2 Box;
+namespace AV = CGAL::Anisotropic_Voronoi_2;
+
+const Box unit(Point(0, 0), Point(1, 1));
+
+FT grid(double v) { return FT(AV::internal::round_to_grid(v)); }
+
+// A smooth field: sizes grow with x, the direction turns by 90 degrees across the square.
+Metric smooth_metric(double x, double y) {
+  const double h1 = 0.25 * (1 + x) * (1 + y / 2), h2 = h1 / 4;
+  return AV::internal::rotated_metric<K>(1 / (h1 * h1), 1 / (h2 * h2), M_PI / 2 * x);
+}
+
+template <class D>
+std::vector<std::vector<std::size_t>> vertex_owner_sets(const D& d) {
+  std::vector<std::vector<std::size_t>> r;
+  for (auto v = d.arrangement().vertices_begin(); v != d.arrangement().vertices_end(); ++v)
+    r.push_back(d.owners(typename D::Vertex_const_handle(v)));
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+template <class D>
+std::vector<std::size_t> face_owners(const D& d) {
+  std::vector<std::size_t> r;
+  for (auto f : d.voronoi_faces()) r.push_back(d.owner(f));
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+// What a user sees of a diagram: its sizes, its owners and the owners at sample points.
+std::vector<std::vector<std::size_t>> signature(const Loose& d) {
+  std::vector<std::vector<std::size_t>> r = vertex_owner_sets(d);
+  r.push_back(face_owners(d));
+  r.push_back({d.arrangement().number_of_vertices(), d.arrangement().number_of_edges()});
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j) r.push_back(d.locate(Point(FT(i, 8), FT(j, 8))));
+  return r;
+}
+
+// Section 7, exactly: every face inside the box has one owner; every site lies in a face it
+// owns; the newest site owns exactly one face; the surface is continuous, i.e. every arc
+// separates two sites and lies on their bisector, and every vertex is equidistant from the
+// owners of the faces around it.
+void expect_loose_definition(const Loose& d) {
+  const auto& b = d.backend();
+  const Diagram::Geom_traits::Construct_bisector_coefficients_2 bisector;
+  for (auto f = d.arrangement().faces_begin(); f != d.arrangement().faces_end(); ++f)
+    if (!f->is_unbounded()) ASSERT_EQ(f->number_of_surfaces(), 1u);
+  const std::size_t newest = d.sites().size() - 1;
+  for (std::size_t i = 0; i < d.sites().size(); ++i) {
+    const std::vector<std::size_t> o = d.locate(d.sites()[i].point);
+    ASSERT_NE(std::find(o.begin(), o.end(), i), o.end()) << "site " << i << " is not home";
+  }
+  const std::vector<std::size_t> owners = face_owners(d);
+  ASSERT_EQ(std::count(owners.begin(), owners.end(), newest), 1) << "the new site has an orphan";
+  for (auto e : d.voronoi_arcs()) {
+    const std::vector<std::size_t> o = d.owners(e);
+    ASSERT_EQ(o.size(), 2u) << "an arc with one owner on both sides is left";
+    ASSERT_EQ(b.sign_at(bisector(d.sites()[o[0]], d.sites()[o[1]]), b.interior_point(e->curve())),
+              CGAL::ZERO);
+  }
+  for (auto v = d.arrangement().vertices_begin(); v != d.arrangement().vertices_end(); ++v) {
+    ASSERT_FALSE(v->is_isolated());
+    const std::vector<std::size_t> o = d.owners(Loose::Vertex_const_handle(v));
+    for (std::size_t i = 1; i < o.size(); ++i)
+      ASSERT_EQ(b.sign_at(bisector(d.sites()[o[0]], d.sites()[o[i]]), v->point()), CGAL::ZERO);
+  }
+}
+
+// Wherever the true diagram has a face that is not an orphan, the loose diagram has the same
+// owner; without orphans the two are the same subdivision with the same owners.
+void expect_agrees_with_true_diagram(const Loose& l, unsigned seed) {
+  const Diagram t(l.sites().begin(), l.sites().end(), l.box());
+  const bool no_orphans = t.orphans().empty();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  const Box& b = l.box();
+  int compared = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const FT tx = i < 1089 ? FT(i % 33, 32) : FT(std::round(U(rng) * 4096) / 4096);
+    const FT ty = i < 1089 ? FT(i / 33, 32) : FT(std::round(U(rng) * 4096) / 4096);
+    const Point p(b.xmin() + tx * (b.xmax() - b.xmin()), b.ymin() + ty * (b.ymax() - b.ymin()));
+    const boost::optional<Diagram::Face_const_handle> f = t.locate_face(p);
+    if (no_orphans || (f && !t.is_orphan(*f))) {
+      ASSERT_EQ(l.locate(p), t.locate(p)) << "at " << p << " after " << l.sites().size() << " sites";
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  if (!no_orphans) return;
+  EXPECT_EQ(l.arrangement().number_of_vertices(), t.arrangement().number_of_vertices());
+  EXPECT_EQ(l.arrangement().number_of_edges(), t.arrangement().number_of_edges());
+  EXPECT_EQ(l.arrangement().number_of_faces(), t.arrangement().number_of_faces());
+  EXPECT_EQ(face_owners(l), face_owners(t));
+  EXPECT_EQ(vertex_owner_sets(l), vertex_owner_sets(t));
+}
+
+void insert_checked(Loose& d, const Site& s, unsigned seed) {
+  d.insert(s);
+  SCOPED_TRACE("after site " + std::to_string(d.sites().size() - 1));
+  expect_loose_definition(d);
+  expect_agrees_with_true_diagram(d, seed);
+}
+
+TEST(Loose, FirstSiteTakesTheWholeBox) {
+  Loose d(unit);
+  EXPECT_TRUE(d.voronoi_faces().empty());
+  d.insert(Site(Point(FT(1, 3), FT(1, 2)), Metric()));
+  EXPECT_EQ(d.voronoi_faces().size(), 1u);
+  EXPECT_EQ(d.arrangement().number_of_edges(), 4u);
+  EXPECT_EQ(d.locate(Point(1, 1)), std::vector<std::size_t>{0});
+}
+
+TEST(Loose, RandomMetricsAfterEveryInsertion) {
+  for (unsigned seed : {1u, 2u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Loose d(unit);
+    for (const Site& s : AV::random_sites<K>(12, seed, 30)) insert_checked(d, s, seed);
+    EXPECT_EQ(d.statistics().insertions, 12u);
+  }
+}
+
+TEST(Loose, SmoothMetricJitteredGridInRandomOrder) {
+  std::vector<Site> s = AV::jittered_grid_sites<K>(16, 3);
+  AV::reorder_sites(s, false, 3);
+  Loose d(unit);
+  for (const Site& v : s) insert_checked(d, v, 3);
+}
+
+// The insertion orders a mesher produces: a (rounded) Voronoi vertex, then the midpoint of
+// the two sites of a Voronoi arc, with the metric of a smooth field at the new point.
+TEST(Loose, MesherLikeOrder) {
+  Loose d(unit);
+  for (const Point& p : {Point(FT(1, 8), FT(1, 8)), Point(FT(7, 8), FT(1, 8)),
+                         Point(FT(7, 8), FT(7, 8)), Point(FT(1, 8), FT(7, 8))})
+    insert_checked(d, Site(p, smooth_metric(CGAL::to_double(p.x()), CGAL::to_double(p.y()))), 4);
+  auto is_new = [&d](const Point& p) {
+    for (const Site& s : d.sites())
+      if (s.point == p) return false;
+    return true;
+  };
+  for (int step = 0; step < 10; ++step) {
+    Point p;
+    if (step % 2 == 0) { // the Voronoi vertex farthest from its owners, rounded
+      double best = -1;
+      for (auto v : d.voronoi_vertices()) {
+        const auto q = d.backend().to_double(v->point());
+        const Site& o = d.sites()[d.owners(v).front()];
+        const double dist = CGAL::to_double(o.squared_distance(Point(grid(q.first), grid(q.second))));
+        const Point r(grid(q.first), grid(q.second));
+        if (dist > best && is_new(r)) { best = dist; p = r; }
+      }
+    } else {             // the midpoint of the sites of the longest-separated arc
+      FT best = -1;
+      for (auto e : d.voronoi_arcs()) {
+        const std::vector<std::size_t> o = d.owners(e);
+        const Point &a = d.sites()[o[0]].point, &b = d.sites()[o[1]].point;
+        if (CGAL::squared_distance(a, b) > best && is_new(CGAL::midpoint(a, b))) {
+          best = CGAL::squared_distance(a, b);
+          p = CGAL::midpoint(a, b);
+        }
+      }
+    }
+    SCOPED_TRACE("step " + std::to_string(step));
+    insert_checked(d, Site(p, smooth_metric(CGAL::to_double(p.x()), CGAL::to_double(p.y()))), 5);
+  }
+}
+
+TEST(Loose, StartsFromTheTrueDiagram) {
+  const std::vector<Site> s = AV::random_sites<K>(12, 7, 10);
+  const Diagram t(s.begin(), s.begin() + 6, unit);
+  Loose d(t);
+  EXPECT_EQ(d.arrangement().number_of_faces(), t.arrangement().number_of_faces());
+  EXPECT_EQ(face_owners(d), face_owners(t));
+  EXPECT_EQ(vertex_owner_sets(d), vertex_owner_sets(t));
+  for (std::size_t i = 6; i < s.size(); ++i) insert_checked(d, s[i], 7);
+}
+
+TEST(Loose, StartsFromATrueDiagramThatDiesFirst) {
+  const std::vector<Site> s = AV::random_sites<K>(5, 8, 10);
+  std::unique_ptr<Diagram> t(new Diagram(s.begin(), s.begin() + 3, unit));
+  Loose d(*t);
+  t.reset(); // the loose diagram shares the arrangement's traits, it does not borrow them
+  for (std::size_t i = 3; i < s.size(); ++i) insert_checked(d, s[i], 8);
+}
+
+TEST(Loose, BadInsertionsLeaveTheDiagramUnchanged) {
+  Loose d(unit);
+  for (const Site& s : AV::random_sites<K>(6, 9, 10)) d.insert(s);
+  const auto before = signature(d);
+  try {
+    d.insert(Site(d.sites()[2].point, Metric(FT(3), FT(1), FT(2))));
+    FAIL() << "duplicate accepted";
+  } catch (const AV::Duplicate_site_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sites 2 and 6"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(d.insert(Site(Point(2, FT(1, 2)), Metric())), AV::Invalid_site_error);
+  EXPECT_THROW(d.insert(Site(Point(FT(1, 2), FT(1, 3)), Metric(FT(1), FT(2), FT(1)))),
+               AV::Invalid_metric_error);
+  EXPECT_EQ(d.sites().size(), 6u);
+  EXPECT_EQ(signature(d), before);
+  d.insert(Site(Point(FT(1, 2), FT(1, 3)), Metric())); // still usable
+  expect_loose_definition(d);
+}
+
+TEST(Loose, HintedInsertionEqualsLocatedInsertion) {
+  const std::vector<Site> s = AV::random_sites<K>(10, 10, 10);
+  Loose a(unit), b(unit);
+  for (const Site& v : s) {
+    a.insert(v);
+    const boost::optional<Loose::Face_const_handle> f = b.locate_face(v.point);
+    if (f) b.insert(v, *f);
+    else b.insert(v);
+  }
+  EXPECT_EQ(signature(a), signature(b));
+}
+
+} // namespace
