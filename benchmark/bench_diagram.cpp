@@ -57,7 +57,9 @@ void run(const std::string& input, const std::string& order, const std::string& 
     const auto& st = d.statistics();
     std::cout << "  last tenth " << last * 1e3 << " ms/insertion (" << 1 / last
               << " /s)  per insertion: faces searched " << double(st.faces_searched) / st.insertions
-              << " bisectors " << double(st.bisectors) / st.insertions << std::endl;
+              << " bisectors " << double(st.bisectors) / st.insertions << "  time in search "
+              << st.search_seconds << " s, overlay " << st.overlay_seconds << " s, merge "
+              << st.merge_seconds << " s" << std::endl;
   } else {
     const CGAL::Anisotropic_voronoi_diagram_2<K, Backend> d(s.begin(), s.end(), unit);
     print(input, order, method, d, name, since(t0));

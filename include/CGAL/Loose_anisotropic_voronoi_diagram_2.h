@@ -7,6 +7,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Arr_observer.h>
 
+#include <chrono>
 #include <deque>
 #include <map>
 #include <set>
@@ -56,6 +57,7 @@ public:
     std::size_t faces_searched = 0; ///< faces in the sets G
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
     std::size_t faces_merged = 0;   ///< faces given to new sites
+    double search_seconds = 0, overlay_seconds = 0, merge_seconds = 0; ///< time in the 3 steps
   };
 
   /// An empty diagram of `box`: one face without owner, which the first site takes whole.
@@ -97,14 +99,18 @@ public:
 private:
   typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
 
-  // Keeps the owner of a face that an inserted curve splits, and records the new faces.
+  // Keeps the owner of a face that an inserted curve splits, and records the faces that
+  // inserted curves touch (a curve may also dangle in a face without splitting it).
   struct Split_observer : Arr_observer<Base_arrangement> {
     std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
-    std::vector<Face_handle>* created = nullptr;
+    std::vector<Face_handle>* touched = nullptr;
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
       if (searched && searched->count(f)) searched->insert(nf);
-      if (created) created->push_back(nf);
+      if (touched) touched->push_back(nf);
+    }
+    void after_create_edge(Halfedge_handle e) override {
+      if (touched) touched->push_back(e->face());
     }
   };
 
@@ -118,6 +124,14 @@ private:
     this->check_new_site(s, n, taken_);
     const Paraboloid ps{n, s, this->box_};
 
+    typedef std::chrono::steady_clock Clock;
+    auto lap = [](Clock::time_point& t) {
+      const Clock::time_point now = Clock::now();
+      const double d = std::chrono::duration<double>(now - t).count();
+      t = now;
+      return d;
+    };
+    Clock::time_point t = Clock::now();
     // Step 1: the faces G that f may meet.
     std::set<Face_handle> searched;
     std::deque<Face_handle> queue;
@@ -134,6 +148,7 @@ private:
       });
     }
     stats_.faces_searched += searched.size();
+    stats_.search_seconds += lap(t);
 
     // Step 2: overlay. For each owner u in G, the bisector of s and u in a box around u's
     // faces of G: then d_s - d_u has one sign on every face that G splits into.
@@ -147,9 +162,9 @@ private:
         else it->second = it->second.join(b);
       });
     }
-    std::vector<Face_handle> created;
+    std::vector<Face_handle> touched;
     observer_.searched = &searched;
-    observer_.created = &created;
+    observer_.touched = &touched;
     for (const auto& ub : around) {
       std::vector<typename Backend::Curve_or_point> parts;
       this->backend().clip_to_box(bisector(ps, ub.first), clip_box(ub.second),
@@ -161,7 +176,8 @@ private:
         }
     }
     observer_.searched = nullptr;
-    observer_.created = nullptr;
+    observer_.touched = nullptr;
+    stats_.overlay_seconds += lap(t);
 
     // Step 3: f is the component, around s, of the faces of G where s is nearer, connected
     // across edges where s is nearer too. Give it to s.
@@ -181,7 +197,8 @@ private:
       });
     for (Face_handle g : f) g->set_data(ps);
     stats_.faces_merged += f.size();
-    remove_redundant(searched, created);
+    remove_redundant(searched, touched);
+    stats_.merge_seconds += lap(t);
 
     this->sites_.push_back(s);
     taken_.emplace(s.point, n);
@@ -266,13 +283,22 @@ private:
                          (std::min)(typename K::FT(b.y.sup()), B.ymax())));
   }
 
-  // Sign of d_s - d_u at a vertex, u being the owner of a face around it.
-  Sign vertex_sign(const Paraboloid& ps, Vertex_handle v, std::size_t u, Sign_cache& cache) const {
+  // Sign of d_s - d_u at a vertex, u being the owner of a face around it: from the vertex's
+  // interval box when that decides, else exactly (unless `filter_only`, then ZERO).
+  Sign vertex_sign(const Paraboloid& ps, Vertex_handle v, std::size_t u, Sign_cache& cache,
+                   bool filter_only = false) const {
     const auto key = std::make_pair(static_cast<const void*>(&*v), u);
     auto it = cache.find(key);
-    if (it == cache.end())
-      it = cache.emplace(key, this->backend().sign_at(bisector(ps, u), v->point())).first;
-    return it->second;
+    if (it != cache.end()) return it->second;
+    const auto p = this->backend().to_interval(v->point());
+    const Interval r = Anisotropic_Voronoi_2::internal::evaluate(bisector(ps, u), Interval_box{p[0], p[1]});
+    Sign sg = ZERO;
+    if (r.inf() > 0) sg = POSITIVE;
+    else if (r.sup() < 0) sg = NEGATIVE;
+    else if (filter_only) return ZERO;
+    else sg = this->backend().sign_at(bisector(ps, u), v->point());
+    cache.emplace(key, sg);
+    return sg;
   }
 
   // Sign of d_s - d_owner on a face of G after the overlay (it has one sign there): at a
@@ -282,9 +308,10 @@ private:
     if (!this->has_owner(g)) return NEGATIVE;
     const std::size_t u = this->owner(g);
     Sign r = ZERO;
-    for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
-      if (r == ZERO) r = vertex_sign(ps, h->target(), u, cache);
-    });
+    for (bool filter_only : {true, false})
+      for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
+        if (r == ZERO) r = vertex_sign(ps, h->target(), u, cache, filter_only);
+      });
     if (r != ZERO) return r;
     const Paraboloid pu{u, this->sites_[u], this->box_};
     const Halfedge_handle h = g->is_unbounded() ? *g->inner_ccbs_begin() : g->outer_ccb();
@@ -300,10 +327,11 @@ private:
   Sign edge_sign(const Paraboloid& ps, Halfedge_handle h, Face_handle g, Sign_cache& cache) const {
     if (!this->has_owner(g)) return NEGATIVE;
     const std::size_t u = this->owner(g);
-    for (Vertex_handle v : {h->source(), h->target()}) {
-      const Sign r = vertex_sign(ps, v, u, cache);
-      if (r != ZERO) return r;
-    }
+    for (bool filter_only : {true, false})
+      for (Vertex_handle v : {h->source(), h->target()}) {
+        const Sign r = vertex_sign(ps, v, u, cache, filter_only);
+        if (r != ZERO) return r;
+      }
     return Sign(this->traits_->compare_z_at_xy_3_object()(
         h->curve(), ps, Paraboloid{u, this->sites_[u], this->box_}));
   }
@@ -311,7 +339,7 @@ private:
   // Removes the edges with one owner on both sides among the faces the insertion touched,
   // with the vertices this leaves isolated, and merges the edges at a vertex of degree two
   // when they form one curve.
-  void remove_redundant(const std::set<Face_handle>& searched, const std::vector<Face_handle>& created) {
+  void remove_redundant(const std::set<Face_handle>& searched, const std::vector<Face_handle>& touched) {
     Base_arrangement& arr = *this->arr_;
     std::set<Halfedge_handle> edges;
     auto collect = [&](Face_handle g) {
@@ -322,7 +350,7 @@ private:
       });
     };
     for (Face_handle g : searched) collect(g);
-    for (Face_handle g : created) collect(g);
+    for (Face_handle g : touched) collect(g);
     // remove_edge() also removes the ends it leaves isolated (the trapezoidal map of the point
     // location does not survive isolated vertices); track the ends that survive.
     std::set<Vertex_handle> ends;

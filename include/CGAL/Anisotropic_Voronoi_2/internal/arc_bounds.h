@@ -24,11 +24,18 @@ struct Interval_box {
 template <class FT>
 Interval interval(const FT& v) { return Interval(CGAL::to_interval(v)); }
 
-/// a x^2 + b xy + c y^2 + d x + e y + f over a box, in interval arithmetic.
+/// a x^2 + b xy + c y^2 + d x + e y + f over a box, in interval arithmetic, expanded around
+/// the box centre (x0, y0) so that the large terms of a small box do not cancel badly:
+/// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2.
 template <class Coefficients>
 Interval evaluate(const Coefficients& f, const Interval_box& b) {
-  return interval(f[0]) * square(b.x) + interval(f[1]) * b.x * b.y + interval(f[2]) * square(b.y) +
-         interval(f[3]) * b.x + interval(f[4]) * b.y + interval(f[5]);
+  const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
+  const Interval X(x0), Y(y0), dx = b.x - X, dy = b.y - Y;
+  const Interval A = interval(f[0]), B = interval(f[1]), C = interval(f[2]), D = interval(f[3]),
+                 E = interval(f[4]), F = interval(f[5]);
+  const Interval value = A * X * X + B * X * Y + C * Y * Y + D * X + E * Y + F;
+  const Interval fx = 2 * A * X + B * Y + D, fy = B * X + 2 * C * Y + E;
+  return value + fx * dx + fy * dy + A * square(dx) + B * dx * dy + C * square(dy);
 }
 
 /*!
