@@ -39,6 +39,12 @@ if(TARGET avd)
   avd_cli_test(svg_loose 0 "-DARGS=square4.txt|--method|loose|--svg|${out}/square4_loose.svg|--dual"
                "-DSTDOUT_REGEX=wedged: +yes.*dual triangles: +2" -DSVG=${out}/square4_loose.svg
                "-DSVG_REGEX=id=\"dual\"[^>]* d=\"M")
+  # The bundled default input, both ways: the same arrangement.
+  set(default_sites ${PROJECT_SOURCE_DIR}/data/default_sites.txt)
+  avd_cli_test(default_envelope 0 "-DARGS=${default_sites}"
+               "-DSTDOUT_REGEX=arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
+  avd_cli_test(default_loose 0 "-DARGS=${default_sites}|--method|loose"
+               "-DSTDOUT_REGEX=arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
   avd_cli_test(locate_orphan 0 "-DARGS=orphan.txt|--box|-1|-2|4|2|--locate|orphan_points.txt"
                -DSTDOUT_FILE=orphan.expected "-DSTDERR_REGEX=orphans: +1")
   avd_cli_test(svg_dual 0
