@@ -6,6 +6,7 @@
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Arr_observer.h>
+#include <CGAL/Arr_walk_along_line_point_location.h>
 
 #include <chrono>
 #include <deque>
@@ -35,8 +36,10 @@ namespace CGAL {
 template <class K = Simple_cartesian<Gmpq>,
           class Backend = Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>
 class Loose_anisotropic_voronoi_diagram_2
-  : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend> {
-  typedef Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend> Base;
+  : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend,
+                                                         Arr_walk_along_line_point_location> {
+  typedef Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend,
+                                                        Arr_walk_along_line_point_location> Base;
   typedef typename Base::Base_arrangement Base_arrangement;
   typedef typename Base_arrangement::Face_handle Face_handle;
   typedef typename Base_arrangement::Halfedge_handle Halfedge_handle;
@@ -88,7 +91,9 @@ public:
    * Inserts s and returns its index. Throws Anisotropic_Voronoi_2::Invalid_site_error for a
    * site outside the box and Anisotropic_Voronoi_2::Duplicate_site_error for one at the point
    * of another site; the diagram is then unchanged. (A metric that is not positive definite
-   * cannot become a Site_2: its constructor throws Invalid_metric_error.)
+   * cannot become a Site_2: its constructor throws Invalid_metric_error.) An error of the
+   * arrangement traits during the overlay (the conic backend may throw Backend_error) leaves
+   * the diagram in an unspecified state.
    */
   std::size_t insert(const Site_2& s) { return insert_from(s, boost::none); }
 
@@ -163,20 +168,24 @@ private:
       });
     }
     std::vector<Face_handle> touched;
-    observer_.searched = &searched;
-    observer_.touched = &touched;
-    for (const auto& ub : around) {
-      std::vector<typename Backend::Curve_or_point> parts;
-      this->backend().clip_to_box(bisector(ps, ub.first), clip_box(ub.second),
-                                  std::back_inserter(parts));
-      for (const auto& part : parts)
-        if (const auto* cv = boost::get<typename Base::Arr_curve_2>(&part)) {
-          CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, *this->pl_);
-          ++stats_.bisectors;
-        }
+    {
+      struct Watch { // the observer must not keep pointers to these sets if anything throws
+        Split_observer& o;
+        ~Watch() { o.searched = nullptr; o.touched = nullptr; }
+      } watch{observer_};
+      observer_.searched = &searched;
+      observer_.touched = &touched;
+      for (const auto& ub : around) {
+        std::vector<typename Backend::Curve_or_point> parts;
+        this->backend().clip_to_box(bisector(ps, ub.first), clip_box(ub.second),
+                                    std::back_inserter(parts));
+        for (const auto& part : parts)
+          if (const auto* cv = boost::get<typename Base::Arr_curve_2>(&part)) {
+            CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, *this->pl_);
+            ++stats_.bisectors;
+          }
+      }
     }
-    observer_.searched = nullptr;
-    observer_.touched = nullptr;
     stats_.overlay_seconds += lap(t);
 
     // Step 3: f is the component, around s, of the faces of G where s is nearer, connected

@@ -66,11 +66,12 @@ public:
 
   std::pair<double, double> to_double(const Point_2& p) const { return p.to_double(); }
 
-  /// Intervals certified to contain the coordinates of p (from approximations to 2^-53).
+  /// Intervals certified to contain the coordinates of p (from approximations to 2^-32: they
+  /// feed filters, where tighter costs more than it saves).
   std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const {
     const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
-    const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), 53);
-    const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), 53);
+    const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), 32);
+    const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), 32);
     auto hull = [](const std::pair<Bound, Bound>& b) {
       return Interval_nt<>(CGAL::to_interval(b.first).first, CGAL::to_interval(b.second).second);
     };

@@ -29,9 +29,11 @@ namespace Anisotropic_Voronoi_2 {
  * exact curves (an `Envelope_diagram_2`) in which every face inside the box stores the
  * paraboloid of the one site that owns it. Every query below reads only these face owners,
  * so it means the same for both diagrams: the owners of an edge or a vertex are the owners
- * of the faces around it.
+ * of the faces around it. `PointLocation` is the %CGAL point-location class template the
+ * queries use.
  */
-template <class K, class Backend>
+template <class K, class Backend,
+          template <class> class PointLocation = Arr_trapezoid_ric_point_location>
 class Voronoi_diagram_base_2 {
 public:
   typedef K Kernel;
@@ -249,7 +251,7 @@ public:
 protected:
   // Point location works on the arrangement the envelope diagram derives from.
   typedef typename Arrangement_2::Arrangement Base_arrangement;
-  typedef Arr_trapezoid_ric_point_location<Base_arrangement> Point_location;
+  typedef PointLocation<Base_arrangement> Point_location;
   typedef Arr_point_location_result<Base_arrangement> Location;
 
   explicit Voronoi_diagram_base_2(const Box_2& box) : box_(box) {
