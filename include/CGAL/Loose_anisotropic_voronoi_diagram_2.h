@@ -360,8 +360,7 @@ private:
     };
     for (Face_handle g : searched) collect(g);
     for (Face_handle g : touched) collect(g);
-    // remove_edge() also removes the ends it leaves isolated (the trapezoidal map of the point
-    // location does not survive isolated vertices); track the ends that survive.
+    // remove_edge() also removes the ends it leaves isolated; track the ends that survive.
     std::set<Vertex_handle> ends;
     for (Halfedge_handle e : edges) {
       for (Vertex_handle v : {e->source(), e->target()}) {
@@ -370,9 +369,7 @@ private:
       }
       arr.remove_edge(e);
     }
-    // Two edges on one curve through a vertex of degree two become one. The point location
-    // (CGAL 5.5's trapezoidal map) fails on merge_edge(), so the two edges are removed and the
-    // merged curve inserted between their other ends; the faces on its sides keep their owners.
+    // Two edges on one curve through a vertex of degree two become one.
     const auto& traits = *this->traits_;
     for (Vertex_handle v : ends) {
       if (v->degree() != 2) continue;
@@ -380,14 +377,7 @@ private:
       if (!traits.are_mergeable_2_object()(a->curve(), b->curve())) continue;
       typename Base::Arr_curve_2 c;
       traits.merge_2_object()(a->curve(), b->curve(), c);
-      const std::vector<Paraboloid> left(a->face()->surfaces_begin(), a->face()->surfaces_end()),
-          right(a->twin()->face()->surfaces_begin(), a->twin()->face()->surfaces_end());
-      const Vertex_handle from = a->source(), to = b->source();
-      arr.remove_edge(a, false, false);
-      arr.remove_edge(b, false, true);
-      const Halfedge_handle h = arr.insert_at_vertices(c, from, to);
-      h->face()->set_data(left.begin(), left.end());
-      h->twin()->face()->set_data(right.begin(), right.end());
+      arr.merge_edge(a, b, c);
     }
   }
 
