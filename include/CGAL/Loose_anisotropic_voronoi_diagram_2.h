@@ -225,7 +225,7 @@ private:
     };
     if (hint) {
       add(*hint);
-      return r;
+      if (!r.empty()) return r; // a hint outside the box cannot hold s: locate instead
     }
     typedef typename Base::Location Location;
     const typename Location::Type obj = this->locate_exact(s.point);
