@@ -216,29 +216,15 @@ private:
     return n;
   }
 
-  // The bounded faces at the point of s: the one containing it, or those around the edge or
-  // vertex it lies on.
+  // The bounded faces whose closure contains the point of s: the hint, or by point location
+  // (a hint outside the box cannot hold s).
   std::vector<Face_handle> faces_at(const Site_2& s, boost::optional<Face_const_handle> hint) const {
     std::vector<Face_handle> r;
-    auto add = [&](Face_const_handle f) {
+    const std::vector<Face_const_handle> around =
+        hint && !(*hint)->is_unbounded() ? std::vector<Face_const_handle>{*hint}
+                                         : this->faces_around(s.point);
+    for (Face_const_handle f : around)
       if (!f->is_unbounded()) r.push_back(this->arr_->non_const_handle(f));
-    };
-    if (hint) {
-      add(*hint);
-      if (!r.empty()) return r; // a hint outside the box cannot hold s: locate instead
-    }
-    typedef typename Base::Location Location;
-    const typename Location::Type obj = this->locate_exact(s.point);
-    if (const auto* f = Location::template assign<Face_const_handle>(&obj)) {
-      add(*f);
-    } else if (const auto* h = Location::template assign<typename Base::Halfedge_const_handle>(&obj)) {
-      add((*h)->face());
-      add((*h)->twin()->face());
-    } else {
-      auto c = (*Location::template assign<typename Base::Vertex_const_handle>(&obj))->incident_halfedges();
-      auto start = c;
-      do add(c->face()); while (++c != start);
-    }
     return r;
   }
 
@@ -299,13 +285,14 @@ private:
     const auto key = std::make_pair(static_cast<const void*>(&*v), u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
+    const auto f = bisector(ps, u);
     const auto p = this->backend().to_interval(v->point());
-    const Interval r = Anisotropic_Voronoi_2::internal::evaluate(bisector(ps, u), Interval_box{p[0], p[1]});
+    const Interval r = Anisotropic_Voronoi_2::internal::evaluate(f, Interval_box{p[0], p[1]});
     Sign sg = ZERO;
     if (r.inf() > 0) sg = POSITIVE;
     else if (r.sup() < 0) sg = NEGATIVE;
     else if (filter_only) return ZERO;
-    else sg = this->backend().sign_at(bisector(ps, u), v->point());
+    else sg = this->backend().sign_at(f, v->point());
     cache.emplace(key, sg);
     return sg;
   }

@@ -279,10 +279,11 @@ protected:
     return f(*Location::template assign<Vertex_const_handle>(&obj));
   }
 
-  /// The faces owned by site i that the site lies in or on the boundary of.
-  std::vector<Face_const_handle> faces_at_site(std::size_t i) const {
+  /// The faces whose closure contains p: the one containing it, or those around the arc or
+  /// vertex it lies on.
+  std::vector<Face_const_handle> faces_around(const Point_2& p) const {
     std::vector<Face_const_handle> r;
-    const typename Location::Type obj = locate_exact(sites_[i].point);
+    const typename Location::Type obj = locate_exact(p);
     if (const Face_const_handle* f = Location::template assign<Face_const_handle>(&obj)) {
       r.push_back(*f);
     } else if (const Halfedge_const_handle* h = Location::template assign<Halfedge_const_handle>(&obj)) {
@@ -291,6 +292,12 @@ protected:
       auto c = (*Location::template assign<Vertex_const_handle>(&obj))->incident_halfedges(), s = c;
       do r.push_back(c->face()); while (++c != s);
     }
+    return r;
+  }
+
+  /// The faces owned by site i that the site lies in or on the boundary of.
+  std::vector<Face_const_handle> faces_at_site(std::size_t i) const {
+    std::vector<Face_const_handle> r = faces_around(sites_[i].point);
     r.erase(std::remove_if(r.begin(), r.end(), [i](Face_const_handle f) {
               return !has_owner(f) || owner(f) != i;
             }), r.end());
