@@ -39,6 +39,12 @@ private:
   std::size_t line_;
 };
 
+/// A planar straight-line graph that cannot be meshed: crossing or duplicate segments, a
+/// vertex inside a segment, a segment of length zero, duplicate vertices.
+struct Invalid_pslg_error : Error {
+  using Error::Error;
+};
+
 /// A backend (arrangement traits) that cannot handle the input it was given.
 struct Backend_error : Error {
   using Error::Error;

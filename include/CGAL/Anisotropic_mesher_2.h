@@ -1,0 +1,435 @@
+// Guaranteed-quality anisotropic meshing by Voronoi refinement (Section 9), composed like
+// CGAL's Delaunay_mesher_2: an edge level (encroached subsegments) below a face level
+// (violators), the edge level vetoing points that would encroach upon a subsegment.
+#ifndef CGAL_ANISOTROPIC_MESHER_2_H
+#define CGAL_ANISOTROPIC_MESHER_2_H
+
+#include <CGAL/Anisotropic_mesh_criteria_2.h>
+#include <CGAL/Anisotropic_refinement_traits_2.h>
+#include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Domain_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Indexed_mesh_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/termination.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+namespace Anisotropic_Voronoi_2 {
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * The default order in which violators are treated: those of the largest triangles first
+ * (measured by the owners' distance to the Voronoi vertex), as Ruppert's algorithm favours.
+ * A policy is a strict weak order on the key the mesher computes: the squared distance from the
+ * Voronoi vertex to its owners, as each owner measures it (Section 10's circumradius).
+ */
+struct Largest_violator_first {
+  bool operator()(double key_a, double key_b) const { return key_a > key_b; }
+};
+
+/// Violators in the order the scan of the diagram finds them.
+struct Violators_in_scan_order {
+  bool operator()(double, double) const { return false; }
+};
+
+/// A visitor that does nothing (the default of refine_mesh()).
+struct Null_mesher_visitor {
+  template <class Mesher>
+  void after_step(const Mesher&) {}
+};
+
+} // namespace Anisotropic_Voronoi_2
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * Voronoi refinement of a PSLG X under a metric field (Section 9), on a loose anisotropic
+ * Voronoi diagram that starts as the true diagram of the vertices of X.
+ *
+ * Edge level: a subsegment ab is encroached when a site w other than a and b is strictly
+ * closer (as each measures) than a and b to some point of ab; it is split at its anisotropic
+ * midpoint d_a(z) = d_b(z), rounded to a rational point on the segment
+ * (Traits::Construct_split_parameter_2). Face level: a Voronoi vertex q in Omega is a violator
+ * when it is not wedged or its dual triangle is inverted, has an angle below the bound or is
+ * too large, as measured by the metric at the triangle's three vertices and its centroid. q is
+ * rounded to a rational point (Traits::Round_point_2), which must lie in a cell of q's owners;
+ * if it would encroach upon a subsegment it is not inserted and the subsegment is split
+ * instead, as in Mesh_2's levels. Triangles whose small angle is an input angle between two
+ * segments (Theorem 11's condition fails there) are left alone and reported.
+ *
+ * Refinement stops when no violator is left, or when the diagram has `max_sites` sites; the
+ * report says which.
+ */
+template <class Traits, class Criteria = Anisotropic_mesh_criteria_2<typename Traits::Kernel>,
+          class Policy = Anisotropic_Voronoi_2::Largest_violator_first>
+class Anisotropic_mesher_2 {
+public:
+  typedef typename Traits::Kernel Kernel;
+  typedef typename Kernel::FT FT;
+  typedef typename Kernel::Point_2 Point_2;
+  typedef typename Traits::Metric_2 Metric_2;
+  typedef typename Traits::Site_2 Site_2;
+  typedef typename Traits::Diagram Diagram;
+  typedef Anisotropic_Voronoi_2::Pslg_2<Kernel> Pslg;
+  typedef Anisotropic_Voronoi_2::Indexed_mesh_2<Kernel> Mesh;
+  typedef std::array<std::size_t, 3> Triangle;
+
+  /// An input angle that fails Theorem 11's condition 2 arcsin(gamma^2/2).
+  struct Input_angle_warning {
+    std::size_t vertex;        ///< index in X
+    std::size_t segments[2];   ///< the two adjoining segments
+    double degrees;            ///< the angle as measured by the vertex's metric
+  };
+
+  /// How refinement went.
+  struct Report {
+    std::size_t input_vertices = 0, sites = 0;
+    std::size_t segment_splits = 0, violators_inserted = 0, vetoed = 0;
+    std::size_t stale_violators = 0;       ///< gone by the time they were treated
+    std::size_t rounding_failures = 0;     ///< rounded point outside the vertex's cells
+    bool budget_exhausted = false;         ///< stopped by max_sites
+    bool unresolved = false;               ///< violators remained that could not be treated
+    double gamma = 1, input_angle_bound_degrees = 60;
+    std::vector<Input_angle_warning> input_angle_warnings;
+    std::vector<Triangle> forced_triangles; ///< small angles forced by the input, left alone
+  };
+
+  Anisotropic_mesher_2(const Pslg& X, const Traits& traits = Traits(), const Criteria& criteria = Criteria(),
+                       std::size_t max_sites = 0)
+    : X_(X), traits_(traits), criteria_(criteria), domain_(X), max_sites_(max_sites) {
+    std::vector<Site_2> sites;
+    for (const Point_2& p : X.vertices) {
+      size_metric_.push_back(traits_.size_metric(p));
+      sites.emplace_back(p, traits_.diagram_metric(size_metric_.back()));
+    }
+    const Anisotropic_voronoi_diagram_2<Kernel, typename Traits::Backend> start(
+      sites.begin(), sites.end(), Diagram::default_box(sites));
+    diagram_ = std::make_unique<Diagram>(start);
+    report_.input_vertices = sites.size();
+    report_.sites = sites.size();
+    for (std::size_t i = 0; i < X.vertices.size(); ++i)
+      marker_.push_back(X.vertex_markers.empty() ? 0 : X.vertex_markers[i]);
+    for (std::size_t s = 0; s < X.segments.size(); ++s)
+      add_subsegment({X.segments[s][0], X.segments[s][1], s, FT(0), FT(1)});
+    for (std::size_t i = 0; i < subs_.size(); ++i)
+      if (encroached(subs_[i])) encroached_.push_back(i);
+    check_input_angles();
+  }
+
+  const Diagram& diagram() const { return *diagram_; }
+  const Pslg& pslg() const { return X_; }
+  const Anisotropic_Voronoi_2::Domain_2<Kernel>& domain() const { return domain_; }
+  const Criteria& criteria() const { return criteria_; }
+  const Traits& traits() const { return traits_; }
+  const Report& report() const { return report_; }
+  /// M at each site (the diagram uses Traits::diagram_metric of it).
+  const std::vector<Metric_2>& size_metrics() const { return size_metric_; }
+
+  /// Refines until no violator is left or the budget is used up.
+  template <class Visitor = Anisotropic_Voronoi_2::Null_mesher_visitor>
+  void refine_mesh(Visitor visitor = Visitor()) {
+    while (step_by_step_refine_mesh()) visitor.after_step(*this);
+  }
+
+  /// Inserts one site (a segment split or a violator); false when refinement is over.
+  bool step_by_step_refine_mesh() {
+    if (done_) return false;
+    if (max_sites_ && diagram_->sites().size() >= max_sites_) {
+      report_.budget_exhausted = done_ = true;
+      return false;
+    }
+    while (!encroached_.empty()) { // edge level first
+      const std::size_t i = encroached_.front();
+      encroached_.pop_front();
+      if (subs_[i].alive && encroached(subs_[i])) return split(i), true;
+    }
+    for (;;) { // face level
+      if (violators_.empty()) {
+        if (scanned_without_progress_) { // the last batch changed nothing: stop, and say so
+          report_.unresolved = true;
+          return done_ = true, false;
+        }
+        scan();
+        if (violators_.empty()) return done_ = true, false;
+        scanned_without_progress_ = true;
+      }
+      const Violator v = violators_.front();
+      violators_.pop_front();
+      if (treat(v)) return scanned_without_progress_ = false, true;
+    }
+  }
+
+  bool is_refinement_done() const { return done_; }
+
+  /*!
+   * The dual of the diagram restricted to Omega (Theorem 7): one counterclockwise triangle per
+   * Voronoi vertex in the closure of Omega (a fan for a vertex of degree above three) whose
+   * centroid lies in Omega; the sites as vertices; the subsegments as segments; the region
+   * attribute of each triangle when X has regions.
+   */
+  Mesh mesh() const {
+    Mesh m;
+    for (const Site_2& s : diagram_->sites()) m.vertices.push_back(s.point);
+    m.vertex_markers = marker_;
+    for_each_voronoi_vertex_in_domain([&](Vertex, const std::vector<std::size_t>& o) {
+      for (const Triangle& t : fan(o)) {
+        if (domain_.side(centroid(t)) != ON_BOUNDED_SIDE) continue;
+        m.triangles.push_back(t);
+        if (!X_.regions.empty()) m.triangle_attributes.push_back(domain_.attribute(centroid(t)));
+      }
+    });
+    for (const Subsegment& s : subs_)
+      if (s.alive) {
+        m.segments.push_back({{s.a, s.b}});
+        m.segment_markers.push_back(X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment]);
+      }
+    return m;
+  }
+
+  /// The metrics a triangle is judged by: M at its three vertices and at its centroid.
+  std::vector<Metric_2> sample_metrics(const Triangle& t) const {
+    return {size_metric_[t[0]], size_metric_[t[1]], size_metric_[t[2]],
+            traits_.size_metric(centroid(t))};
+  }
+
+  Point_2 point(std::size_t i) const { return diagram_->sites()[i].point; }
+
+private:
+  typedef typename Diagram::Vertex_const_handle Vertex;
+
+  struct Subsegment {
+    std::size_t a, b, segment; // sites at the ends; the input segment it is part of
+    FT ta, tb;                 // their parameters along the input segment
+    bool alive = true;
+  };
+
+  struct Violator {
+    Point_2 point;                    // rounded Voronoi vertex
+    std::vector<std::size_t> owners;  // sorted
+    double key;
+  };
+
+  void add_subsegment(const Subsegment& s) { subs_.push_back(s); }
+
+  bool encroached(const Subsegment& s) const {
+    const auto& sites = diagram_->sites();
+    for (std::size_t w = 0; w < sites.size(); ++w)
+      if (w != s.a && w != s.b && encroaches(sites[w], s)) return true;
+    return false;
+  }
+
+  bool encroaches(const Site_2& w, const Subsegment& s) const {
+    const auto& sites = diagram_->sites();
+    return traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b]);
+  }
+
+  // Splits subsegment i at its rounded anisotropic midpoint.
+  void split(std::size_t i) {
+    Subsegment s = subs_[i];
+    const auto& sites = diagram_->sites();
+    const FT t = traits_.construct_split_parameter_2_object()(sites[s.a], sites[s.b], s.ta, s.tb);
+    const Point_2 &A = X_.vertices[X_.segments[s.segment][0]], &B = X_.vertices[X_.segments[s.segment][1]];
+    const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
+    const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
+    subs_[i].alive = false;
+    const std::size_t iz = insert_site(z, marker);
+    ++report_.segment_splits;
+    for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
+      add_subsegment(half);
+      if (encroached(half)) encroached_.push_back(subs_.size() - 1);
+    }
+  }
+
+  // Inserts a site at p and queues the subsegments it encroaches upon.
+  std::size_t insert_site(const Point_2& p, int marker) {
+    const Metric_2 M = traits_.size_metric(p);
+    const Site_2 s(p, traits_.diagram_metric(M));
+    const boost::optional<typename Diagram::Face_const_handle> f = diagram_->locate_face(p);
+    const std::size_t i = f ? diagram_->insert(s, *f) : diagram_->insert(s);
+    size_metric_.push_back(M);
+    marker_.push_back(marker);
+    report_.sites = diagram_->sites().size();
+    for (std::size_t j = 0; j < subs_.size(); ++j)
+      if (subs_[j].alive && subs_[j].a != i && subs_[j].b != i && encroaches(s, subs_[j]))
+        encroached_.push_back(j);
+    return i;
+  }
+
+  // Treats a violator: false when it is stale or cannot be inserted.
+  bool treat(const Violator& v) {
+    // The rounded point must lie in the closure of a cell owned by the vertex's owners: else
+    // the vertex is gone (a later site took its place) or the rounding left its cells.
+    const std::vector<std::size_t> at = diagram_->locate(v.point);
+    if (!std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end())) {
+      ++report_.stale_violators;
+      return false;
+    }
+    const Site_2 s(v.point, traits_.diagram_metric(traits_.size_metric(v.point)));
+    bool vetoed = false;
+    for (std::size_t j = 0; j < subs_.size(); ++j)
+      if (subs_[j].alive && encroaches(s, subs_[j])) {
+        encroached_.push_back(j);
+        vetoed = true;
+      }
+    if (vetoed) { // the edge level splits instead (Section 9: z in s, as close to the midpoint)
+      ++report_.vetoed;
+      const std::size_t j = encroached_.front();
+      encroached_.pop_front();
+      split(j);
+      return true;
+    }
+    insert_site(v.point, 0);
+    ++report_.violators_inserted;
+    return true;
+  }
+
+  // Sign of a linear form at a vertex of the diagram: intervals first, then exact.
+  auto sign_at(Vertex v) const {
+    const auto box = diagram_->backend().to_interval(v->point());
+    return [this, v, box](const std::array<FT, 3>& l) {
+      const Interval_nt<> r = CGAL::to_interval(l[0]) * box[0] + CGAL::to_interval(l[1]) * box[1] +
+                              CGAL::to_interval(l[2]);
+      if (r.inf() > 0) return POSITIVE;
+      if (r.sup() < 0) return NEGATIVE;
+      return diagram_->backend().sign_at({{FT(0), FT(0), FT(0), l[0], l[1], l[2]}}, v->point());
+    };
+  }
+
+  // Calls f(vertex, its owners counterclockwise) for the Voronoi vertices in the closure of
+  // Omega.
+  template <class F>
+  void for_each_voronoi_vertex_in_domain(F f) const {
+    for (Vertex v : diagram_->voronoi_vertices())
+      if (domain_.side(sign_at(v)) != ON_UNBOUNDED_SIDE) f(v, diagram_->owners_around(v));
+  }
+
+  // The dual triangles of a Voronoi vertex: a fan over its owners.
+  static std::vector<Triangle> fan(const std::vector<std::size_t>& o) {
+    std::vector<Triangle> r;
+    for (std::size_t i = 1; i + 1 < o.size(); ++i) r.push_back(Triangle{{o[0], o[i], o[i + 1]}});
+    return r;
+  }
+
+  // Finds the violators of the current diagram, in the policy's order.
+  void scan() {
+    std::vector<Violator> found;
+    report_.forced_triangles.clear();
+    const typename Criteria::Is_bad is_bad = criteria_.is_bad_object();
+    for_each_voronoi_vertex_in_domain([&](Vertex v, const std::vector<std::size_t>& o) {
+      bool violator = !diagram_->is_wedged(v);
+      for (const Triangle& t : fan(o)) {
+        typename Criteria::Quality q;
+        const Mesh_2::Face_badness b =
+          is_bad({{point(t[0]), point(t[1]), point(t[2])}}, sample_metrics(t), q);
+        if (b == Mesh_2::NOT_BAD) continue;
+        if (b == Mesh_2::BAD && forced_by_input(t)) report_.forced_triangles.push_back(t);
+        else violator = true;
+      }
+      if (!violator) return;
+      Violator x{traits_.round_point_2_object()(diagram_->backend().to_interval(v->point())), o, 0};
+      std::sort(x.owners.begin(), x.owners.end());
+      x.key = CGAL::to_double(diagram_->sites()[o[0]].squared_distance(x.point));
+      found.push_back(x);
+    });
+    std::stable_sort(found.begin(), found.end(),
+                     [](const Violator& a, const Violator& b) { return Policy()(a.key, b.key); });
+    violators_.assign(found.begin(), found.end());
+  }
+
+  // Is t's small angle an input angle: two of its edges are subsegments meeting at an input
+  // vertex v, and the angle at v is below the bound as v measures it?
+  bool forced_by_input(const Triangle& t) const {
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t v = t[i], a = t[(i + 1) % 3], b = t[(i + 2) % 3];
+      if (v >= X_.vertices.size() || !is_subsegment(v, a) || !is_subsegment(v, b)) continue;
+      const Metric_2& M = size_metric_[v];
+      const auto u = point(a) - point(v), w = point(b) - point(v);
+      const FT cross = u.x() * w.y() - u.y() * w.x();
+      if (M.inner_product(u, w) > 0 && M.determinant() * cross * cross <
+                                           criteria_.squared_sine_bound() * M.squared_length(u) * M.squared_length(w))
+        return true;
+    }
+    return false;
+  }
+
+  bool is_subsegment(std::size_t a, std::size_t b) const {
+    for (const Subsegment& s : subs_)
+      if (s.alive && ((s.a == a && s.b == b) || (s.a == b && s.b == a))) return true;
+    return false;
+  }
+
+  // Theorem 11's input-angle condition at every vertex of X, as its own metric measures.
+  void check_input_angles() {
+    const double theta = criteria_.angle_bound_degrees();
+    report_.gamma = Anisotropic_Voronoi_2::gamma_from_angle_bound(theta);
+    report_.input_angle_bound_degrees = Anisotropic_Voronoi_2::input_angle_bound_degrees(report_.gamma);
+    const FT g2(report_.gamma * report_.gamma);
+    std::vector<std::vector<std::size_t>> at(X_.vertices.size());
+    for (std::size_t s = 0; s < X_.segments.size(); ++s)
+      for (std::size_t e : X_.segments[s]) at[e].push_back(s);
+    typename Anisotropic_voronoi_traits_2<Kernel>::Satisfies_input_angle_condition_2 ok;
+    for (std::size_t v = 0; v < at.size(); ++v)
+      for (std::size_t i = 0; i < at[v].size(); ++i)
+        for (std::size_t j = i + 1; j < at[v].size(); ++j) {
+          const Point_2 a = other_end(at[v][i], v), b = other_end(at[v][j], v);
+          if (!adjoining(v, a, b, at[v]) || ok(size_metric_[v], X_.vertices[v], a, b, g2)) continue;
+          const Metric_2& M = size_metric_[v];
+          const auto u = a - X_.vertices[v], w = b - X_.vertices[v];
+          const double c = CGAL::to_double(M.inner_product(u, w)) /
+                           std::sqrt(CGAL::to_double(M.squared_length(u)) * CGAL::to_double(M.squared_length(w)));
+          report_.input_angle_warnings.push_back(
+            {v, {at[v][i], at[v][j]}, std::acos((std::max)(-1.0, (std::min)(1.0, c))) * 180 / M_PI});
+        }
+  }
+
+  Point_2 other_end(std::size_t s, std::size_t v) const {
+    return X_.vertices[X_.segments[s][0] == v ? X_.segments[s][1] : X_.segments[s][0]];
+  }
+
+  // Do the segments v-a and v-b adjoin: no other segment at v inside the angle between them?
+  bool adjoining(std::size_t v, const Point_2& a, const Point_2& b, const std::vector<std::size_t>& segs) const {
+    const Point_2& o = X_.vertices[v];
+    const Orientation ab = CGAL::orientation(o, a, b);
+    if (ab == COLLINEAR) return true; // a straight angle (180 degrees) never fails the condition
+    for (std::size_t s : segs) {
+      const Point_2 c = other_end(s, v);
+      if (c == a || c == b) continue;
+      // c strictly inside the convex angle aob
+      if (CGAL::orientation(o, a, c) == ab && CGAL::orientation(o, c, b) == ab) return false;
+    }
+    return true;
+  }
+
+  Point_2 centroid(const Triangle& t) const {
+    const Point_2 &a = point(t[0]), &b = point(t[1]), &c = point(t[2]);
+    return Point_2((a.x() + b.x() + c.x()) / 3, (a.y() + b.y() + c.y()) / 3);
+  }
+
+  Pslg X_;
+  Traits traits_;
+  Criteria criteria_;
+  Anisotropic_Voronoi_2::Domain_2<Kernel> domain_;
+  std::size_t max_sites_;
+  std::unique_ptr<Diagram> diagram_;
+  std::vector<Metric_2> size_metric_;
+  std::vector<int> marker_;
+  std::vector<Subsegment> subs_;
+  std::deque<std::size_t> encroached_;
+  std::deque<Violator> violators_;
+  bool done_ = false, scanned_without_progress_ = false;
+  Report report_;
+};
+
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,138 @@
+// The geometry Voronoi refinement (Section 9) needs, gathered in one traits class: the metric
+// field, exact encroachment and orientation predicates, and the constructions of new sites.
+#ifndef CGAL_ANISOTROPIC_REFINEMENT_TRAITS_2_H
+#define CGAL_ANISOTROPIC_REFINEMENT_TRAITS_2_H
+
+#include <CGAL/Anisotropic_voronoi_traits_2.h>
+#include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+
+namespace CGAL {
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * \cgalModels `AnisotropicRefinementTraits_2`
+ *
+ * `MetricField` is a model of `AnisotropicMetricField_2`; `Backend` chooses the arrangement
+ * traits of the loose diagram the mesher refines. With `determinant_normalized` (the default,
+ * Section 9's variant) the diagram is defined by M' = (det M)^(-1/2) M while M judges sizes;
+ * M' is an exact positive multiple of M (the factor is rounded to a double, then made exact), so
+ * both measure the same angles.
+ */
+template <class MetricField,
+          class Backend_ = Anisotropic_Voronoi_2::Algebraic_segment_backend<typename MetricField::Kernel>>
+class Anisotropic_refinement_traits_2 : public Anisotropic_voronoi_traits_2<typename MetricField::Kernel> {
+public:
+  typedef typename MetricField::Kernel Kernel;
+  typedef typename Kernel::FT FT;
+  typedef typename Kernel::Point_2 Point_2;
+  typedef Anisotropic_metric_2<Kernel> Metric_2;
+  typedef Anisotropic_site_2<Kernel> Site_2;
+  typedef MetricField Metric_field;
+  typedef Backend_ Backend;
+  typedef Loose_anisotropic_voronoi_diagram_2<Kernel, Backend> Diagram;
+
+  explicit Anisotropic_refinement_traits_2(const MetricField& field, bool determinant_normalized = true)
+    : field_(field), normalized_(determinant_normalized) {}
+
+  const MetricField& metric_field() const { return field_; }
+  bool determinant_normalized() const { return normalized_; }
+
+  /// M(p): judges sizes and angles.
+  Metric_2 size_metric(const Point_2& p) const { return field_(p); }
+
+  /// The metric that site p measures with in the diagram, given M(p): M'(p) or M(p).
+  Metric_2 diagram_metric(const Metric_2& M) const {
+    if (!normalized_) return M;
+    const FT c(1.0 / std::sqrt(CGAL::to_double(M.determinant())));
+    return Metric_2(c * M.m11(), c * M.m12(), c * M.m22());
+  }
+
+  /*!
+   * Does site w encroach upon the segment ab between sites a and b (Section 9): is some point p
+   * of ab strictly closer to w than to both a and b? Along p(t) = a + t(b-a),
+   * d_a^2 = t^2 La and d_b^2 = (1-t)^2 Lb, so a owns [0, tz] and b owns [tz, 1] with
+   * tz = rho/(1+rho), rho = sqrt(Lb/La); on each part d_w^2 - d_owner^2 is a quadratic in t.
+   * Its minimum is at an end or at its vertex, and its sign at tz is that of P + Q rho: all
+   * exact, with one comparison of squares for the square root.
+   */
+  struct Is_encroached_2 {
+    bool operator()(const Site_2& w, const Site_2& a, const Site_2& b) const {
+      const auto D = b.point - a.point, aw = a.point - w.point;
+      const FT La = a.metric.squared_length(D), Lb = b.metric.squared_length(D);
+      const FT Lw = w.metric.squared_length(D), beta = w.metric.inner_product(D, aw),
+               gamma = w.metric.squared_length(aw);
+      const FT R = Lb / La; // rho^2
+      // g_a = d_w^2 - d_a^2 on [0, tz] and g_b = d_w^2 - d_b^2 on [tz, 1], as A t^2 + B t + C.
+      const std::array<FT, 3> ga{{Lw - La, 2 * beta, gamma}}, gb{{Lw - Lb, 2 * beta + 2 * Lb, gamma - Lb}};
+      if (sign_at_tz(ga, R) == NEGATIVE) return true; // g_a(tz) = g_b(tz)
+      return dips_below_zero(ga, La, Lb, true) || dips_below_zero(gb, La, Lb, false);
+    }
+
+  private:
+    // q(tz) (1+rho)^2 = (A+B+C) R + C + (B+2C) rho.
+    static Sign sign_at_tz(const std::array<FT, 3>& q, const FT& R) {
+      const FT P = (q[0] + q[1] + q[2]) * R + q[2], Q = q[1] + 2 * q[2];
+      const Sign sp = CGAL::sign(P), sq = CGAL::sign(Q);
+      if (sq == ZERO || sp == sq) return sp;
+      if (sp == ZERO) return sq;
+      return sp * CGAL::sign(P * P - Q * Q * R); // |P| vs |Q| rho
+    }
+    // Is the vertex t* of a convex q inside (0, tz) (first part) or (tz, 1), with q(t*) < 0?
+    static bool dips_below_zero(const std::array<FT, 3>& q, const FT& La, const FT& Lb, bool first) {
+      if (q[0] <= 0) return false; // concave or linear: the minimum is at an end
+      const FT t = -q[1] / (2 * q[0]);
+      if (!(t > 0 && t < 1)) return false;
+      // t < tz  <=>  t sqrt(La) < (1-t) sqrt(Lb)  <=>  t^2 La < (1-t)^2 Lb (both sides >= 0)
+      const Comparison_result c = CGAL::compare(t * t * La, (1 - t) * (1 - t) * Lb);
+      if (first ? c != SMALLER : c != LARGER) return false;
+      return (q[0] * t + q[1]) * t + q[2] < 0;
+    }
+  };
+
+  /*!
+   * The parameter of the point splitting a subsegment [ta, tb] of an input segment (parameter
+   * 0 at its first end, 1 at its second), given the sites a and b at its ends: the anisotropic
+   * midpoint d_a = d_b (Section 9) rounded to the dyadic grid of step at most (tb-ta)/1024 and
+   * kept at least one step from either end. The split point A + t (B - A) then lies exactly on
+   * the input segment, and its coordinates do not grow with the depth of splitting.
+   */
+  struct Construct_split_parameter_2 {
+    FT operator()(const Site_2& a, const Site_2& b, const FT& ta, const FT& tb) const {
+      const auto D = b.point - a.point;
+      const double rho = std::sqrt(CGAL::to_double(b.metric.squared_length(D)) /
+                                   CGAL::to_double(a.metric.squared_length(D)));
+      const double len = CGAL::to_double(tb - ta);
+      int k = 10 - static_cast<int>(std::floor(std::log2(len))); // 2^-k <= len / 1024
+      const FT step = FT(std::ldexp(1.0, -k));
+      FT t = FT(std::ldexp(std::round(std::ldexp(CGAL::to_double(ta) + len * rho / (1 + rho), k)), -k));
+      return (std::min)((std::max)(t, ta + step), tb - step);
+    }
+  };
+
+  /// A rational point in the interval box of an algebraic point (its centre, as doubles): the
+  /// insertion point for a Voronoi vertex. The mesher checks that it lies in a cell of the
+  /// vertex's owners before inserting it.
+  struct Round_point_2 {
+    Point_2 operator()(const std::array<Interval_nt<>, 2>& box) const {
+      return Point_2(FT(0.5 * box[0].inf() + 0.5 * box[0].sup()), FT(0.5 * box[1].inf() + 0.5 * box[1].sup()));
+    }
+  };
+
+  Is_encroached_2 is_encroached_2_object() const { return {}; }
+  Construct_split_parameter_2 construct_split_parameter_2_object() const { return {}; }
+  Round_point_2 round_point_2_object() const { return {}; }
+
+private:
+  MetricField field_;
+  bool normalized_;
+};
+
+} // namespace CGAL
+
+#endif
