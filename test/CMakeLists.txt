@@ -16,7 +16,12 @@ avd_add_test(test_geometry)
 avd_add_test(test_diagram)
 avd_add_test(test_io)
 avd_add_test(test_loose_diagram)
-target_compile_definitions(test_io PRIVATE AVD_IO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+avd_add_test(test_metric_field)
+avd_add_test(test_mesher)
+avd_add_test(test_mesh_io)
+foreach(t test_io test_metric_field test_mesh_io)
+  target_compile_definitions(${t} PRIVATE AVD_IO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
 
 # The avd tool on the small files of test/data, through avd_cli.cmake. The expected --locate
 # outputs (*.expected) are checked against exact brute force by test_io.
@@ -87,3 +92,37 @@ if(TARGET avd)
                "-DSTDERR_REGEX=^avd: --isocontours needs --svg")
 endif()
 avd_add_test(test_conic_backend)
+
+# The avmesh tool on bundled domains (data/poly) and small files of test/data.
+if(TARGET avmesh)
+  function(avmesh_cli_test name rc)
+    add_test(NAME avmesh_${name}
+             COMMAND ${CMAKE_COMMAND} -DAVD=$<TARGET_FILE:avmesh>
+                     -DWORKDIR=${CMAKE_CURRENT_SOURCE_DIR}/data -DRC=${rc} ${ARGN}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/avd_cli.cmake)
+  endfunction()
+  set(out ${CMAKE_CURRENT_BINARY_DIR})
+  set(poly ${PROJECT_SOURCE_DIR}/data/poly)
+  avmesh_cli_test(square 0
+    "-DARGS=${poly}/unit_square.poly|--max-radius|0.2|--output|${out}/square|--format|node,vtu,msh,svg"
+    "-DSTDOUT_REGEX=triangles: +[0-9]+.*min angle \\(metric\\): +(2[0-9]|[3-9][0-9])[.0-9]* degrees.*complete: +yes"
+    -DSVG=${out}/square.svg "-DSVG_REGEX=<polygon")
+  avmesh_cli_test(rotated 0
+    "-DARGS=${poly}/unit_square.poly|--metric|const:0.3,0.1,30|--max-radius|0.58|--output|${out}/rotated|--format|svg|--svg-diagram"
+    "-DSTDOUT_REGEX=complete: +yes" -DSVG=${out}/rotated.svg "-DSVG_REGEX=<path")
+  avmesh_cli_test(small_angle 0 "-DARGS=thin.poly|--output|${out}/thin|--format|node"
+    "-DSTDERR_REGEX=warning: thin.poly: input angle of 11.3[0-9]* degrees in the metric at vertex 1 "
+    "-DSTDOUT_REGEX=forced by input: +[1-9][0-9]* triangles.*complete: +yes")
+  avmesh_cli_test(budget 0 "-DARGS=${poly}/unit_square.poly|--max-radius|0.01|--max-sites|50|--output|${out}/budget"
+    "-DSTDOUT_REGEX=sites: +50 .*complete: +no \\(--max-sites" "-DSTDERR_REGEX=stopped at --max-sites 50")
+  avmesh_cli_test(missing_file 1 -DARGS=no_such.poly "-DSTDERR_REGEX=^avmesh: no_such.poly: cannot open")
+  avmesh_cli_test(bad_number 1 -DARGS=poly_bad/number.poly
+    "-DSTDERR_REGEX=^avmesh: poly_bad/number.poly:3: bad number 'nan'")
+  avmesh_cli_test(t_junction 1 -DARGS=${poly}/drawing_ewco.poly "-DSTDERR_REGEX=^avmesh: .*drawing_ewco.poly: vertex 2 ")
+  avmesh_cli_test(metric_not_spd 1 "-DARGS=${poly}/unit_square.poly|--metric|polar1"
+    "-DSTDERR_REGEX=^avmesh: .*unit_square.poly: metric field 'polar1' at \\(0, 0\\)")
+  avmesh_cli_test(unknown_metric 2 "-DARGS=thin.poly|--metric|bogus" "-DSTDERR_REGEX=^avmesh: metric 'bogus'")
+  avmesh_cli_test(unreachable_angle 2 "-DARGS=thin.poly|--min-angle|25" "-DSTDERR_REGEX=^avmesh: angle bound 25.* unreachable")
+  avmesh_cli_test(unknown_option 2 "-DARGS=thin.poly|--quality" "-DSTDERR_REGEX=^avmesh: unknown option '--quality'")
+  avmesh_cli_test(unknown_format 2 "-DARGS=thin.poly|--format|stl" "-DSTDERR_REGEX=^avmesh: --format: unknown format 'stl'")
+endif()

@@ -1,20 +1,22 @@
-# One run of the avd tool, checked: its exit status RC, its stdout (exactly STDOUT_FILE and/or
-# matching STDOUT_REGEX), its stderr (matching STDERR_REGEX; a single "avd: ..." line when the
-# run fails) and the SVG file it writes (complete, matching SVG_REGEX, no leftover .tmp).
+# One run of a command-line tool (avd or avmesh), checked: its exit status RC, its stdout
+# (exactly STDOUT_FILE and/or matching STDOUT_REGEX), its stderr (matching STDERR_REGEX; a single
+# "TOOL: ..." line when the run fails) and the SVG file it writes (complete, matching SVG_REGEX,
+# no leftover .tmp).
 #   cmake -DAVD=exe -DWORKDIR=dir -DARGS="arg|arg|..." -DRC=n [-DSTDOUT_FILE=f]
 #         [-DSTDOUT_REGEX=re] [-DSTDERR_REGEX=re] [-DSVG=f [-DSVG_REGEX=re]] -P avd_cli.cmake
 string(REPLACE "|" ";" args "${ARGS}")
+get_filename_component(tool "${AVD}" NAME_WE)
 if(SVG)
   file(REMOVE "${SVG}")
 endif()
 execute_process(COMMAND "${AVD}" ${args} WORKING_DIRECTORY "${WORKDIR}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-set(report "avd ${args}\n--- stdout:\n${out}--- stderr:\n${err}")
+set(report "${tool} ${args}\n--- stdout:\n${out}--- stderr:\n${err}")
 if(NOT rc STREQUAL RC)
   message(FATAL_ERROR "exit status ${rc}, expected ${RC}\n${report}")
 endif()
-if(NOT RC EQUAL 0 AND NOT err MATCHES "^avd: [^\n]*\n$")
-  message(FATAL_ERROR "a failure must print one line 'avd: ...'\n${report}")
+if(NOT RC EQUAL 0 AND NOT err MATCHES "^${tool}: [^\n]*\n$")
+  message(FATAL_ERROR "a failure must print one line '${tool}: ...'\n${report}")
 endif()
 if(STDOUT_FILE)
   file(READ "${WORKDIR}/${STDOUT_FILE}" expected)

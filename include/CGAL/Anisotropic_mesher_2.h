@@ -204,6 +204,9 @@ public:
 
   Point_2 point(std::size_t i) const { return diagram_->sites()[i].point; }
 
+  /// Where a point of the diagram (say a Voronoi vertex, algebraic) lies with respect to Omega.
+  Bounded_side domain_side(const typename Diagram::Arr_point_2& p) const { return domain_.side(sign_at(p)); }
+
 private:
   typedef typename Diagram::Vertex_const_handle Vertex;
 
@@ -293,15 +296,15 @@ private:
     return true;
   }
 
-  // Sign of a linear form at a vertex of the diagram: intervals first, then exact.
-  auto sign_at(Vertex v) const {
-    const auto box = diagram_->backend().to_interval(v->point());
-    return [this, v, box](const std::array<FT, 3>& l) {
+  // Sign of a linear form at a point of the diagram: intervals first, then exact.
+  auto sign_at(const typename Diagram::Arr_point_2& p) const {
+    const auto box = diagram_->backend().to_interval(p);
+    return [this, &p, box](const std::array<FT, 3>& l) {
       const Interval_nt<> r = CGAL::to_interval(l[0]) * box[0] + CGAL::to_interval(l[1]) * box[1] +
                               CGAL::to_interval(l[2]);
       if (r.inf() > 0) return POSITIVE;
       if (r.sup() < 0) return NEGATIVE;
-      return diagram_->backend().sign_at({{FT(0), FT(0), FT(0), l[0], l[1], l[2]}}, v->point());
+      return diagram_->backend().sign_at({{FT(0), FT(0), FT(0), l[0], l[1], l[2]}}, p);
     };
   }
 
@@ -310,7 +313,7 @@ private:
   template <class F>
   void for_each_voronoi_vertex_in_domain(F f) const {
     for (Vertex v : diagram_->voronoi_vertices())
-      if (domain_.side(sign_at(v)) != ON_UNBOUNDED_SIDE) f(v, diagram_->owners_around(v));
+      if (domain_side(v->point()) != ON_UNBOUNDED_SIDE) f(v, diagram_->owners_around(v));
   }
 
   // The dual triangles of a Voronoi vertex: a fan over its owners.

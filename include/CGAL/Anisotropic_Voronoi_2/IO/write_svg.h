@@ -3,17 +3,14 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_IO_WRITE_SVG_H
 #define CGAL_ANISOTROPIC_VORONOI_2_IO_WRITE_SVG_H
 
-#include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/IO/write_atomically.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <locale>
+#include <ostream>
 #include <set>
 #include <string>
 #include <utility>
@@ -37,33 +34,83 @@ struct Svg_options {
 
 namespace internal {
 
-template <class Diagram>
-class Svg_writer {
-public:
-  typedef std::pair<double, double> P;
-  typedef std::vector<P> Ring;
-  typedef typename Diagram::Halfedge_const_handle Halfedge;
-  typedef typename Diagram::Face_const_handle Face;
+typedef std::pair<double, double> Svg_point;
 
-  Svg_writer(const Diagram& d, const Svg_options& o) : d_(d), o_(o) {
-    const auto& b = d.box();
-    x0_ = CGAL::to_double(b.xmin());
-    y1_ = CGAL::to_double(b.ymax());
-    scale_ = o.width / (CGAL::to_double(b.xmax()) - x0_);
-    height_ = scale_ * (y1_ - CGAL::to_double(b.ymin()));
+// The page of a drawing: the rectangle [xmin, xmax] x [ymin, ymax] scaled to `width` pixels,
+// y axis up, inside a margin.
+class Svg_page {
+public:
+  static constexpr double margin = 10;
+
+  Svg_page(double xmin, double ymin, double xmax, double ymax, double width)
+    : x0_(xmin), y1_(ymax), width_(width), scale_(width / (xmax - xmin)),
+      height_(scale_ * (ymax - ymin)) {}
+
+  double scale() const { return scale_; }
+
+  Svg_point pixel(const Svg_point& p) const {
+    return {margin + (p.first - x0_) * scale_, margin + (y1_ - p.second) * scale_};
   }
 
-  void write(std::ostream& os) const {
+  // Sets the number format, opens the <svg> element and paints the rectangle white.
+  void begin(std::ostream& os) const {
     os.imbue(std::locale::classic());
     os.setf(std::ios::fixed);
     os.precision(2);
     const double m = margin;
     os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o_.width + 2 * m
-       << "\" height=\"" << height_ + 2 * m << "\" viewBox=\"0 0 " << o_.width + 2 * m << ' '
+       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width_ + 2 * m
+       << "\" height=\"" << height_ + 2 * m << "\" viewBox=\"0 0 " << width_ + 2 * m << ' '
        << height_ + 2 * m << "\">\n"
-       << "<rect x=\"" << m << "\" y=\"" << m << "\" width=\"" << o_.width << "\" height=\""
+       << "<rect x=\"" << m << "\" y=\"" << m << "\" width=\"" << width_ << "\" height=\""
        << height_ << "\" fill=\"white\"/>\n";
+  }
+
+  static void end(std::ostream& os) { os << "</svg>\n"; }
+
+  // Path data of a polyline in pixels.
+  void append(std::ostream& os, const std::vector<Svg_point>& r, bool closed) const {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Svg_point p = pixel(r[i]);
+      os << (i == 0 ? 'M' : 'L') << p.first << ' ' << p.second;
+    }
+    if (closed) os << 'Z';
+  }
+
+private:
+  double x0_, y1_, width_, scale_, height_;
+};
+
+// Draws a diagram: write() as a page of its own, write_layers() onto a page shared with
+// other drawings (write_mesh_svg()).
+template <class Diagram>
+class Svg_writer {
+public:
+  typedef Svg_point P;
+  typedef std::vector<P> Ring;
+  typedef typename Diagram::Halfedge_const_handle Halfedge;
+  typedef typename Diagram::Face_const_handle Face;
+
+  // The page of the diagram's box, `width` pixels wide.
+  static Svg_page page(const Diagram& d, double width) {
+    const auto& b = d.box();
+    return Svg_page(CGAL::to_double(b.xmin()), CGAL::to_double(b.ymin()),
+                    CGAL::to_double(b.xmax()), CGAL::to_double(b.ymax()), width);
+  }
+
+  Svg_writer(const Diagram& d, const Svg_options& o) : Svg_writer(d, o, page(d, o.width)) {}
+
+  Svg_writer(const Diagram& d, const Svg_options& o, const Svg_page& page)
+    : d_(d), o_(o), page_(page) {}
+
+  void write(std::ostream& os) const {
+    page_.begin(os);
+    write_layers(os);
+    Svg_page::end(os);
+  }
+
+  // Orphan faces, isocontours, arcs, the box, the dual triangles and the sites.
+  void write_layers(std::ostream& os) const {
     const std::vector<Face> faces = d_.voronoi_faces();
     std::vector<std::vector<Ring>> boundaries;
     for (Face f : faces) boundaries.push_back(boundary(f));
@@ -82,8 +129,12 @@ public:
     os << "<path id=\"arcs\" fill=\"none\" stroke=\"black\" stroke-width=\"1.2\" "
           "stroke-linejoin=\"round\" d=\"";
     for (Halfedge h : d_.voronoi_arcs()) append(os, sample(h), false);
-    os << "\"/>\n<rect id=\"box\" x=\"" << m << "\" y=\"" << m << "\" width=\"" << o_.width
-       << "\" height=\"" << height_ << "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+    const auto& b = d_.box();
+    const P lo = pixel({CGAL::to_double(b.xmin()), CGAL::to_double(b.ymin())}),
+            hi = pixel({CGAL::to_double(b.xmax()), CGAL::to_double(b.ymax())});
+    os << "\"/>\n<rect id=\"box\" x=\"" << lo.first << "\" y=\"" << hi.second << "\" width=\""
+       << hi.first - lo.first << "\" height=\"" << lo.second - hi.second
+       << "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
 
     if (!o_.dual_triangles.empty()) write_dual(os);
 
@@ -92,20 +143,17 @@ public:
       const P p = pixel(site_point(s));
       os << "<circle cx=\"" << p.first << "\" cy=\"" << p.second << "\" r=\"2.5\"/>\n";
     }
-    os << "</g>\n</svg>\n";
+    os << "</g>\n";
   }
 
 private:
-  static constexpr double margin = 10;
   static constexpr int samples_per_half = 24;
 
   template <class Site>
   static P site_point(const Site& s) {
     return {CGAL::to_double(s.point.x()), CGAL::to_double(s.point.y())};
   }
-  P pixel(const P& p) const {
-    return {margin + (p.first - x0_) * scale_, margin + (y1_ - p.second) * scale_};
-  }
+  P pixel(const P& p) const { return page_.pixel(p); }
   P point(typename Diagram::Vertex_const_handle v) const {
     return d_.backend().to_double(v->point());
   }
@@ -180,14 +228,7 @@ private:
     return rings;
   }
 
-  // Path data of a polyline in pixels.
-  void append(std::ostream& os, const Ring& r, bool closed) const {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      const P p = pixel(r[i]);
-      os << (i == 0 ? 'M' : 'L') << p.first << ' ' << p.second;
-    }
-    if (closed) os << 'Z';
-  }
+  void append(std::ostream& os, const Ring& r, bool closed) const { page_.append(os, r, closed); }
 
   template <class Site>
   static double distance(const Site& s, const P& p) {
@@ -241,8 +282,8 @@ private:
       for (long k = std::max(1L, long(std::ceil(range[i].first / step)));
            k * step <= range[i].second; ++k)
         os << "<ellipse cx=\"" << ctr.first << "\" cy=\"" << ctr.second << "\" rx=\""
-           << scale_ * k * step / std::sqrt(l_max) << "\" ry=\""
-           << scale_ * k * step / std::sqrt(l_min) << "\" transform=\"rotate("
+           << page_.scale() * k * step / std::sqrt(l_max) << "\" ry=\""
+           << page_.scale() * k * step / std::sqrt(l_min) << "\" transform=\"rotate("
            << -theta * 180 / M_PI << ' ' << ctr.first << ' ' << ctr.second << ")\"/>\n";
       os << "</g>\n";
     }
@@ -262,7 +303,7 @@ private:
 
   const Diagram& d_;
   const Svg_options& o_;
-  double x0_, y1_, scale_, height_;
+  Svg_page page_;
 };
 
 } // namespace internal
@@ -275,19 +316,8 @@ private:
  */
 template <class Diagram>
 void write_svg(const Diagram& d, const std::string& file, const Svg_options& o = Svg_options()) {
-  const std::string tmp = file + ".tmp";
-  try {
-    std::ofstream os(tmp);
-    if (!os) throw Error(tmp + ": cannot open for writing (" + std::strerror(errno) + ")");
-    internal::Svg_writer<Diagram>(d, o).write(os);
-    os.close();
-    if (!os) throw Error(tmp + ": write error");
-    if (std::rename(tmp.c_str(), file.c_str()) != 0)
-      throw Error(file + ": cannot rename " + tmp + " (" + std::strerror(errno) + ")");
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
+  internal::write_atomically(file,
+                             [&](std::ostream& os) { internal::Svg_writer<Diagram>(d, o).write(os); });
 }
 
 } // namespace IO

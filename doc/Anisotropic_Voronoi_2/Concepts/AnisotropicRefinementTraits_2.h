@@ -1,0 +1,46 @@
+/*!
+\ingroup PkgAnisotropicVoronoi2Concepts
+\cgalConcept
+
+The geometry that `CGAL::Anisotropic_mesher_2` needs for Voronoi refinement (Section 9 of
+Labelle and Shewchuk): a metric field, the diagram it refines, and exact predicates and
+constructions for segment splitting and violator insertion. It refines
+`AnisotropicVoronoiTraits_2` (orientation, wedges, angles in a metric).
+
+\cgalRefines `AnisotropicVoronoiTraits_2`
+\cgalHasModel `CGAL::Anisotropic_refinement_traits_2<MetricField, Backend>`
+*/
+class AnisotropicRefinementTraits_2 {
+public:
+  /// A kernel with an exact field number type.
+  typedef unspecified_type Kernel;
+  /// `CGAL::Anisotropic_metric_2<Kernel>`.
+  typedef unspecified_type Metric_2;
+  /// `CGAL::Anisotropic_site_2<Kernel>`.
+  typedef unspecified_type Site_2;
+  /// A model of `AnisotropicVoronoiBackend_2`.
+  typedef unspecified_type Backend;
+  /// The diagram refined: `CGAL::Loose_anisotropic_voronoi_diagram_2<Kernel, Backend>`.
+  typedef unspecified_type Diagram;
+
+  /// The metric M at p, which judges sizes and angles.
+  Metric_2 size_metric(const Kernel::Point_2& p) const;
+  /// The metric a site measures with in the diagram, given M at the site (M itself, or a
+  /// positive multiple of it such as Section 9's (det M)^(-1/2) M).
+  Metric_2 diagram_metric(const Metric_2& M) const;
+
+  /// Functor: `bool operator()(const Site_2& w, const Site_2& a, const Site_2& b)`, exact: is
+  /// some point of the segment ab strictly closer to w than to a and b?
+  typedef unspecified_type Is_encroached_2;
+  /// Functor: `Kernel::FT operator()(const Site_2& a, const Site_2& b, const Kernel::FT& ta, const Kernel::FT& tb)`,
+  /// the parameter in (ta, tb), along the input segment, of the point that splits the
+  /// subsegment ab (its anisotropic midpoint, rounded to a rational).
+  typedef unspecified_type Construct_split_parameter_2;
+  /// Functor: `Kernel::Point_2 operator()(const std::array<Interval_nt<>, 2>& box)`, a rational
+  /// point in the interval box of an algebraic point.
+  typedef unspecified_type Round_point_2;
+
+  Is_encroached_2 is_encroached_2_object() const;
+  Construct_split_parameter_2 construct_split_parameter_2_object() const;
+  Round_point_2 round_point_2_object() const;
+};

@@ -1,0 +1,268 @@
+// Voronoi refinement (Section 9) checked against independent evidence: exact orientation,
+// edge-to-edge adjacency and area sums, the angle and size bounds recomputed from the metric
+// field with an independent circumcentre formula, the empty-circle property with CGAL's own
+// predicate when M = I, and the dual of the true (envelope) diagram of the mesh's own sites.
+#include <CGAL/Anisotropic_mesher_2.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace {
+
+typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
+typedef K::FT FT;
+typedef K::Point_2 Point;
+typedef CGAL::Anisotropic_metric_2<K> Metric;
+typedef CGAL::Anisotropic_Voronoi_2::Pslg_2<K> Pslg;
+typedef CGAL::Anisotropic_Voronoi_2::Indexed_mesh_2<K> Mesh;
+
+// A metric field given by a function of doubles (the test's own, independent of the package's
+// field classes).
+struct Field {
+  typedef K Kernel;
+  typedef Metric Metric_2;
+  std::function<std::array<double, 3>(double, double)> f;
+  Metric operator()(const Point& p) const {
+    const auto m = f(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+    return Metric::from_doubles(m[0], m[1], m[2]);
+  }
+  std::string name() const { return "test field"; }
+};
+typedef CGAL::Anisotropic_refinement_traits_2<Field> Traits;
+typedef CGAL::Anisotropic_mesher_2<Traits> Mesher;
+typedef CGAL::Anisotropic_mesh_criteria_2<K> Criteria;
+
+Field constant(double a, double b, double c) {
+  return Field{[=](double, double) { return std::array<double, 3>{{a, b, c}}; }};
+}
+
+Pslg polygon(const std::vector<Point>& pts) {
+  Pslg X;
+  X.vertices = pts;
+  for (std::size_t i = 0; i < pts.size(); ++i) X.segments.push_back({{i, (i + 1) % pts.size()}});
+  return X;
+}
+
+Pslg unit_square() { return polygon({Point(0, 0), Point(1, 0), Point(1, 1), Point(0, 1)}); }
+
+FT cross(const Point& a, const Point& b, const Point& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+Point centroid(const Mesh& m, const std::array<std::size_t, 3>& t) {
+  const Point &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+  return Point((a.x() + b.x() + c.x()) / 3, (a.y() + b.y() + c.y()) / 3);
+}
+
+// A valid triangulation of a domain of exact area `area` whose input segments are unions of
+// mesh edges: positive triangles, each directed edge used once, edges used in one direction
+// only are mesh segments, exact area sum, and each input segment covered end to end.
+void expect_valid_triangulation(const Mesh& m, const Pslg& X, const FT& area) {
+  ASSERT_FALSE(m.triangles.empty());
+  std::set<std::pair<std::size_t, std::size_t>> directed, segs;
+  for (const auto& s : m.segments) segs.insert({std::min(s[0], s[1]), std::max(s[0], s[1])});
+  FT sum = 0;
+  for (const auto& t : m.triangles) {
+    const FT c = cross(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+    EXPECT_GT(c, 0) << "triangle " << t[0] << " " << t[1] << " " << t[2] << " is not counterclockwise";
+    sum += c / 2;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_TRUE(directed.insert({t[i], t[(i + 1) % 3]}).second) << "edge used twice in one direction";
+  }
+  EXPECT_EQ(sum, area) << "area " << CGAL::to_double(sum) << " instead of " << CGAL::to_double(area);
+  for (const auto& e : directed) {
+    if (directed.count({e.second, e.first})) continue;
+    EXPECT_TRUE(segs.count({std::min(e.first, e.second), std::max(e.first, e.second)}))
+      << "boundary edge " << e.first << "-" << e.second << " is not on an input segment";
+  }
+  for (const auto& s : m.segments)
+    EXPECT_TRUE(directed.count({s[0], s[1]}) || directed.count({s[1], s[0]})) << "segment not a mesh edge";
+  for (const auto& s : X.segments) { // the mesh segments on s chain from one end to the other
+    const Point &A = X.vertices[s[0]], &B = X.vertices[s[1]];
+    std::map<FT, FT> pieces; // parameter of one end -> the other
+    for (const auto& e : m.segments) {
+      const Point &p = m.vertices[e[0]], &q = m.vertices[e[1]];
+      if (cross(A, B, p) != 0 || cross(A, B, q) != 0) continue;
+      auto param = [&](const Point& r) {
+        return B.x() != A.x() ? (r.x() - A.x()) / (B.x() - A.x()) : (r.y() - A.y()) / (B.y() - A.y());
+      };
+      const FT tp = param(p), tq = param(q);
+      if (std::min(tp, tq) >= 0 && std::max(tp, tq) <= 1) pieces[std::min(tp, tq)] = std::max(tp, tq);
+    }
+    FT t = 0;
+    while (pieces.count(t)) t = pieces[t];
+    EXPECT_EQ(t, 1) << "input segment " << s[0] << "-" << s[1] << " is not covered by mesh edges";
+  }
+}
+
+// The circumradius of t as measured by M, squared, from the M-circumcentre c (a linear system:
+// (c-a)^T M (c-a) = (c-b)^T M (c-b) = (c-d)^T M (c-d)).
+FT squared_circumradius(const Metric& M, const Point& a, const Point& b, const Point& d) {
+  auto row = [&](const Point& p, const Point& q, FT r[3]) { // 2 (q-p)^T M c = |q|_M^2 - |p|_M^2
+    const K::Vector_2 u = q - p;
+    r[0] = 2 * (M.m11() * u.x() + M.m12() * u.y());
+    r[1] = 2 * (M.m12() * u.x() + M.m22() * u.y());
+    r[2] = M.squared_length(q - CGAL::ORIGIN) - M.squared_length(p - CGAL::ORIGIN);
+  };
+  FT r1[3], r2[3];
+  row(a, b, r1);
+  row(a, d, r2);
+  const FT det = r1[0] * r2[1] - r1[1] * r2[0];
+  const Point c((r1[2] * r2[1] - r1[1] * r2[2]) / det, (r1[0] * r2[2] - r1[2] * r2[0]) / det);
+  return M.squared_distance(c, a);
+}
+
+// Every triangle that the mesher did not report as forced by the input meets the angle bound
+// (and the size bound, if any) as measured at its vertices and its centroid.
+void expect_quality(const Mesh& m, const Mesher& mesher, const Field& field, double degrees, double radius) {
+  std::set<std::array<std::size_t, 3>> forced;
+  for (auto t : mesher.report().forced_triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    forced.insert(t);
+  }
+  const double s = std::sin(degrees * M_PI / 180);
+  const FT s2(s * s);
+  CGAL::Anisotropic_voronoi_traits_2<K>::Has_angle_below_2 below;
+  std::size_t skipped = 0;
+  for (auto t : m.triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    if (forced.count(t)) { ++skipped; continue; }
+    const Point &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    for (const Point& p : {a, b, c, centroid(m, t)}) {
+      const Metric M = field(p);
+      EXPECT_FALSE(below(M, a, b, c, s2)) << "angle below " << degrees << " at triangle " << t[0] << " "
+                                          << t[1] << " " << t[2];
+      if (radius > 0) {
+        EXPECT_LE(squared_circumradius(M, a, b, c), FT(radius) * FT(radius));
+      }
+    }
+  }
+  EXPECT_EQ(skipped, forced.size());
+}
+
+TEST(Mesher, IsotropicSquareIsADelaunayRuppertMesh) {
+  const Field field = constant(1, 0, 1);
+  Mesher mesher(unit_square(), Traits(field), Criteria(20, 0.1));
+  mesher.refine_mesh();
+  ASSERT_TRUE(mesher.is_refinement_done());
+  EXPECT_FALSE(mesher.report().budget_exhausted);
+  EXPECT_FALSE(mesher.report().unresolved);
+  EXPECT_EQ(mesher.report().rounding_failures, 0u);
+  EXPECT_TRUE(mesher.report().input_angle_warnings.empty()); // 90 degrees
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, mesher.pslg(), FT(1));
+  expect_quality(m, mesher, field, 20, 0.1);
+  // Delaunay: no mesh vertex strictly inside a triangle's circumcircle (CGAL's predicate).
+  for (const auto& t : m.triangles)
+    for (const Point& p : m.vertices)
+      EXPECT_NE(CGAL::side_of_oriented_circle(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]], p),
+                CGAL::ON_POSITIVE_SIDE);
+}
+
+TEST(Mesher, ConstantAnisotropicMetricMeetsTheBoundInTheMetric) {
+  // Rotated by 30 degrees, sizes 0.3 and 0.1: the square's corners measure 90 degrees or more
+  // only in the identity, so some may be reported as forced input angles.
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), a = 1 / 0.09, b = 1 / 0.01;
+  const Field field = constant(c * c * a + s * s * b, s * c * (a - b), s * s * a + c * c * b);
+  Mesher mesher(unit_square(), Traits(field), Criteria(20, 0.5));
+  mesher.refine_mesh();
+  EXPECT_FALSE(mesher.report().budget_exhausted);
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, mesher.pslg(), FT(1));
+  expect_quality(m, mesher, field, 20, 0.5);
+}
+
+TEST(Mesher, SmoothFieldOnASquareWithAHole) {
+  // A boundary-layer field (sizes 0.2 by 0.2 - 0.15 |y - 1/2| ... ) on [0,1]^2 minus [0.4,0.6]^2.
+  const Field field{[](double, double y) {
+    const double hy = 0.05 + 0.3 * std::abs(y - 0.5);
+    return std::array<double, 3>{{1 / 0.04, 0, 1 / (hy * hy)}};
+  }};
+  Pslg X = unit_square();
+  const std::size_t n = X.vertices.size();
+  for (const Point& p : {Point(FT(2, 5), FT(2, 5)), Point(FT(3, 5), FT(2, 5)), Point(FT(3, 5), FT(3, 5)),
+                         Point(FT(2, 5), FT(3, 5))})
+    X.vertices.push_back(p);
+  for (std::size_t i = 0; i < 4; ++i) X.segments.push_back({{n + i, n + (i + 1) % 4}});
+  X.holes.push_back(Point(FT(1, 2), FT(1, 2)));
+  Mesher mesher(X, Traits(field), Criteria(20, 1));
+  mesher.refine_mesh();
+  EXPECT_FALSE(mesher.report().budget_exhausted);
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, X, FT(1) - FT(1, 25));
+  expect_quality(m, mesher, field, 20, 1);
+  for (const auto& t : m.triangles) { // the hole is empty
+    const Point c = centroid(m, t);
+    EXPECT_FALSE(c.x() > FT(2, 5) && c.x() < FT(3, 5) && c.y() > FT(2, 5) && c.y() < FT(3, 5));
+  }
+}
+
+TEST(Mesher, MeshIsTheDualOfTheTrueDiagramOfItsSites) {
+  const Field field{[](double x, double) { return std::array<double, 3>{{1 + 3 * x, 0.5 * x, 1}}; }};
+  Mesher mesher(unit_square(), Traits(field), Criteria(20, 0.35));
+  mesher.refine_mesh();
+  const Mesh m = mesher.mesh();
+  // The envelope (true) diagram of the same sites, built from scratch.
+  const std::vector<CGAL::Anisotropic_site_2<K>>& sites = mesher.diagram().sites();
+  const CGAL::Anisotropic_voronoi_diagram_2<K> truth(sites.begin(), sites.end(), mesher.diagram().box());
+  EXPECT_TRUE(truth.orphans().empty());
+  std::set<std::array<std::size_t, 3>> expected, got;
+  auto canonical = [](std::array<std::size_t, 3> t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  for (auto v : truth.voronoi_vertices()) {
+    const auto o = truth.owners_around(v);
+    for (std::size_t i = 1; i + 1 < o.size(); ++i) {
+      const std::array<std::size_t, 3> t{{o[0], o[i], o[i + 1]}};
+      const Point c = centroid(m, t);
+      if (c.x() > 0 && c.x() < 1 && c.y() > 0 && c.y() < 1) expected.insert(canonical(t));
+    }
+  }
+  for (const auto& t : m.triangles) got.insert(canonical(t));
+  EXPECT_EQ(got, expected);
+  // Every Voronoi vertex in Omega is wedged.
+  for (auto v : mesher.diagram().wedge_report().unwedged_vertices)
+    EXPECT_EQ(mesher.domain_side(v->point()), CGAL::ON_UNBOUNDED_SIDE);
+}
+
+TEST(Mesher, BudgetStopsRefinementAndSaysSo) {
+  Mesher mesher(unit_square(), Traits(constant(1, 0, 1)), Criteria(20, 0.02), 40);
+  std::size_t steps = 0;
+  while (mesher.step_by_step_refine_mesh()) ++steps;
+  EXPECT_TRUE(mesher.is_refinement_done());
+  EXPECT_TRUE(mesher.report().budget_exhausted);
+  EXPECT_EQ(mesher.diagram().sites().size(), 40u);
+  EXPECT_EQ(steps, 36u); // one site per step
+  EXPECT_FALSE(mesher.step_by_step_refine_mesh());
+}
+
+TEST(Mesher, SmallInputAngleTerminatesAndIsReported) {
+  // A right triangle with an angle of atan(0.2) = 11.3 degrees at the origin.
+  const Field field = constant(1, 0, 1);
+  Mesher mesher(polygon({Point(0, 0), Point(1, 0), Point(1, FT(1, 5))}), Traits(field), Criteria(20, 0), 3000);
+  mesher.refine_mesh();
+  EXPECT_FALSE(mesher.report().budget_exhausted);
+  ASSERT_FALSE(mesher.report().input_angle_warnings.empty());
+  EXPECT_EQ(mesher.report().input_angle_warnings[0].vertex, 0u);
+  EXPECT_NEAR(mesher.report().input_angle_warnings[0].degrees, 11.31, 0.01);
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, mesher.pslg(), FT(1, 10));
+  expect_quality(m, mesher, field, 20, 0);
+  EXPECT_FALSE(mesher.report().forced_triangles.empty());
+}
+
+TEST(Mesher, GammaAndInputAngleBoundFollowTheorem11) {
+  Mesher mesher(unit_square(), Traits(constant(1, 0, 1)), Criteria(10, 0));
+  EXPECT_NEAR(mesher.report().gamma, 1.0629, 1e-4);
+  EXPECT_NEAR(mesher.report().input_angle_bound_degrees,
+              2 * std::asin(1.0629 * 1.0629 / 2) * 180 / M_PI, 0.02);
+  EXPECT_THROW(Criteria(21, 0), CGAL::Anisotropic_Voronoi_2::Error);
+  EXPECT_THROW(Criteria(20, -1), CGAL::Anisotropic_Voronoi_2::Error);
+}
+
+} // namespace
