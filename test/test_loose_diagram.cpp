@@ -132,6 +132,16 @@ TEST(Loose, FirstSiteTakesTheWholeBox) {
   EXPECT_EQ(d.locate(Point(1, 1)), std::vector<std::size_t>{0});
 }
 
+// Found by the mesher: a vertex at x = 3/40, which no double represents. CORE's to_interval
+// returned the nearest double alone, the box clipping the new bisector y = 11/16 then stopped
+// short of the arc x = 3/40, and site 1 lost its face to site 2.
+TEST(Loose, CertifiedBoxesAtCoordinatesNoDoubleRepresents) {
+  Loose d(Box(Point(FT(-1, 4), FT(-1, 4)), Point(FT(5, 4), FT(5, 4))));
+  for (const Point& p : {Point(FT(3, 20), FT(3, 4)), Point(0, FT(3, 4)), Point(0, FT(5, 8))})
+    insert_checked(d, Site(p, Metric()), 7);
+  EXPECT_EQ(d.voronoi_vertices().size(), 1u);
+}
+
 TEST(Loose, RandomMetricsAfterEveryInsertion) {
   for (unsigned seed : {1u, 2u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));

@@ -6,6 +6,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
 #include <CGAL/CORE_BigInt.h>
+#include <CGAL/Gmpq.h>
 #include <CGAL/Arr_algebraic_segment_traits_2.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Iso_rectangle_2.h>
@@ -72,8 +73,12 @@ public:
     const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
     const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), 32);
     const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), 32);
+    // Through Gmpq, whose to_interval() rounds outwards: CORE's (Expr::doubleInterval) can
+    // return the nearest double alone, which misses 3/40, and a box that misses its point
+    // misleads every filter that uses it.
     auto hull = [](const std::pair<Bound, Bound>& b) {
-      return Interval_nt<>(CGAL::to_interval(b.first).first, CGAL::to_interval(b.second).second);
+      return Interval_nt<>(CGAL::to_interval(Gmpq(b.first.get_mp())).first,
+                           CGAL::to_interval(Gmpq(b.second.get_mp())).second);
     };
     return {{hull(x), hull(y)}};
   }
