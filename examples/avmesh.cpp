@@ -5,6 +5,7 @@
 #include <CGAL/Anisotropic_mesher_2.h>
 #include <CGAL/Anisotropic_metric_field_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_poly.h>
+#include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/write_mesh.h>
 #include <CGAL/Anisotropic_Voronoi_2/metric_presets.h>
 
@@ -135,7 +136,7 @@ int run(const Options& o) {
   const Clock::time_point start = Clock::now();
   int first = 1;
   AV::Pslg_2<K> X = AV::IO::read_poly<K>(o.input, &first);
-  AV::IO::validate_pslg(X, o.input, first);
+  AV::validate_pslg(X, o.input, first);
   X.convex_hull = o.convex_hull;
   if (X.vertices.empty()) throw AV::Error(o.input + ": no vertices");
   Field field;

@@ -1,6 +1,7 @@
 // The mesher's files: Triangle .poly/.node/.ele input with exact coordinates, PSLG validation
 // by exact predicates, and the .node/.ele/.poly, .vtu, .msh and .svg writers read back.
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_poly.h>
+#include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/write_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 
@@ -50,7 +51,7 @@ std::string parse_error(const std::string& name) {
 }
 
 std::string pslg_error(const Pslg& g, int first_number = 1) {
-  return error_of<AV::Invalid_pslg_error>([&] { IO::validate_pslg(g, "in", first_number); });
+  return error_of<AV::Invalid_pslg_error>([&] { validate_pslg(g, "in", first_number); });
 }
 
 // The double nearest to q, which a correctly rounded reader makes of a decimal. (CGAL's
@@ -123,7 +124,7 @@ TEST(ReadPoly, BundledFilesHaveTheDocumentedCountsAndAreValid) {
     EXPECT_EQ(g.holes.size(), c.holes);
     EXPECT_EQ(g.regions.size(), c.regions);
     if (std::string(c.file) != "drawing_ewco.poly") {
-      EXPECT_NO_THROW(IO::validate_pslg(g, c.file, first));
+      EXPECT_NO_THROW(validate_pslg(g, c.file, first));
     }
   }
 }
@@ -132,7 +133,7 @@ TEST(ReadPoly, DrawingEwcoHasTheDocumentedTJunction) {
   const std::string file = poly_dir + "drawing_ewco.poly";
   int first = 0;
   const Pslg g = IO::read_poly<K>(file, &first);
-  EXPECT_EQ(error_of<AV::Invalid_pslg_error>([&] { IO::validate_pslg(g, file, first); }),
+  EXPECT_EQ(error_of<AV::Invalid_pslg_error>([&] { validate_pslg(g, file, first); }),
             file + ": vertex 2 (0.2, 0.7) lies in the interior of segment 1 (vertices 1 and 3)");
 }
 
@@ -172,7 +173,7 @@ TEST(ReadPoly, ZeroBasedFileWithAttributesMarkersAndRegion) {
   ASSERT_EQ(g.regions.size(), 1u);
   EXPECT_EQ(g.regions[0].point, Point(Q(1, 4), Q(1, 4)));
   EXPECT_EQ(g.regions[0].attribute, 3);
-  EXPECT_NO_THROW(IO::validate_pslg(g, "zero_based.poly", first));
+  EXPECT_NO_THROW(validate_pslg(g, "zero_based.poly", first));
 }
 
 TEST(ReadPoly, VerticesFromTheNodeFile) {
@@ -181,7 +182,7 @@ TEST(ReadPoly, VerticesFromTheNodeFile) {
                                             Point(0, Q(3, 2))}));
   EXPECT_EQ(g.vertex_markers, (std::vector<int>{1, 1, 1, 0}));
   EXPECT_EQ(g.segments.size(), 4u);
-  EXPECT_NO_THROW(IO::validate_pslg(g, "from_node.poly"));
+  EXPECT_NO_THROW(validate_pslg(g, "from_node.poly"));
   EXPECT_EQ(error_of<AV::Error>([] { IO::read_poly<K>(bad_dir + "missing_node.poly"); }),
             bad_dir + "missing_node.node: cannot open (No such file or directory)");
 }
@@ -264,7 +265,7 @@ TEST(ReadNodeEle, CornersAndHeaders) {
 // ---------------------------------------------------------------------------------------------
 // Validation.
 
-TEST(ValidatePslg, TheSquareIsValid) { EXPECT_NO_THROW(IO::validate_pslg(square(), "in")); }
+TEST(ValidatePslg, TheSquareIsValid) { EXPECT_NO_THROW(validate_pslg(square(), "in")); }
 
 TEST(ValidatePslg, DuplicateVertices) {
   Pslg g = square();
@@ -295,7 +296,7 @@ TEST(ValidatePslg, TJunctionsExactly) {
             "in: vertex 5 (0.333333333333333, 0.333333333333333) lies in the interior of "
             "segment 5 (vertices 1 and 3)");
   g.vertices.back() = Point(Q(1, 3), Q(1, 3) + *IO::parse_decimal("1e-30"));
-  EXPECT_NO_THROW(IO::validate_pslg(g, "in"));
+  EXPECT_NO_THROW(validate_pslg(g, "in"));
 }
 
 TEST(ValidatePslg, CrossingAndOverlappingSegments) {
@@ -311,12 +312,12 @@ TEST(ValidatePslg, CrossingAndOverlappingSegments) {
   EXPECT_EQ(pslg_error(line), "in: vertex 3 (1, 0) lies in the interior of segment 1 (vertices 1 and 2)");
   // Segments that touch only at a shared vertex are fine, at any angle.
   line.segments = {{0, 2}, {2, 1}, {1, 3}};
-  EXPECT_NO_THROW(IO::validate_pslg(line, "in"));
+  EXPECT_NO_THROW(validate_pslg(line, "in"));
 }
 
 TEST(ValidatePslg, HolesAndRegionsOffSegments) {
   const std::string file = bad_dir + "hole_on_segment.poly";
-  EXPECT_EQ(error_of<AV::Invalid_pslg_error>([&] { IO::validate_pslg(IO::read_poly<K>(file), file); }),
+  EXPECT_EQ(error_of<AV::Invalid_pslg_error>([&] { validate_pslg(IO::read_poly<K>(file), file); }),
             file + ": hole 1 at (0.5, 0) lies on segment 1 (vertices 1 and 2)");
   Pslg g = square();
   g.regions.resize(2);
@@ -340,7 +341,7 @@ TEST(ValidatePslg, ThousandsOfSegmentsQuickly) {
   g.vertices.push_back(Point(0, 0));
   g.vertices.push_back(Point(n, 0));
   g.segments.push_back({std::size_t(n + 1), std::size_t(n + 2)});
-  EXPECT_NO_THROW(IO::validate_pslg(g, "comb"));
+  EXPECT_NO_THROW(validate_pslg(g, "comb"));
   g.vertices[n / 2] = Point(n / 2, Q(-1, 2)); // now teeth 2000 and 2001 cross the base
   EXPECT_EQ(pslg_error(g), "in: segment 2000 (vertices 2000 and 2001) and segment 4001 "
                            "(vertices 4002 and 4003) cross at (1999.8, 0)");
@@ -389,7 +390,7 @@ TEST(WriteTriangleFiles, RoundTrip) {
   EXPECT_EQ(g.segments, m.segments);
   EXPECT_EQ(g.segment_markers, m.segment_markers);
   EXPECT_TRUE(g.holes.empty());
-  EXPECT_NO_THROW(IO::validate_pslg(g, base + ".poly"));
+  EXPECT_NO_THROW(validate_pslg(g, base + ".poly"));
   EXPECT_FALSE(exists(base + ".node.tmp"));
 }
 

@@ -3,6 +3,13 @@
 // field with an independent circumcentre formula, the empty-circle property with CGAL's own
 // predicate when M = I, and the dual of the true (envelope) diagram of the mesh's own sites.
 #include <CGAL/Anisotropic_mesher_2.h>
+#include <CGAL/Anisotropic_metric_field_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/IO/read_poly.h>
+#include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
+#include <CGAL/Anisotropic_Voronoi_2/metric_presets.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <gtest/gtest.h>
 
@@ -264,5 +271,124 @@ TEST(Mesher, GammaAndInputAngleBoundFollowTheorem11) {
   EXPECT_THROW(Criteria(21, 0), CGAL::Anisotropic_Voronoi_2::Error);
   EXPECT_THROW(Criteria(20, -1), CGAL::Anisotropic_Voronoi_2::Error);
 }
+
+// The exact area of Omega by an independent route: a constrained Delaunay triangulation of X
+// whose faces are flooded from the infinite face and from the hole points without crossing
+// constraints (Triangle's definition of the domain).
+FT domain_area(const Pslg& X) {
+  typedef CGAL::Triangulation_vertex_base_2<K> Vb;
+  typedef CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<bool, K>> Fb;
+  typedef CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, Fb>> Cdt;
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> v;
+  for (const Point& p : X.vertices) v.push_back(cdt.insert(p));
+  for (const auto& s : X.segments) cdt.insert_constraint(v[s[0]], v[s[1]]);
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = true;
+  auto flood = [&](Cdt::Face_handle start) {
+    std::vector<Cdt::Face_handle> stack{start};
+    while (!stack.empty()) {
+      const Cdt::Face_handle f = stack.back();
+      stack.pop_back();
+      if (!f->info()) continue;
+      f->info() = false;
+      for (int i = 0; i < 3; ++i)
+        if (!cdt.is_constrained({f, i})) stack.push_back(f->neighbor(i));
+    }
+  };
+  flood(cdt.infinite_face());
+  for (const Point& h : X.holes) flood(cdt.locate(h));
+  FT area = 0;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info()) area += cross(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) / 2;
+  return area;
+}
+
+TEST(Mesher, RegionsInteriorSegmentsAndIsolatedVertices) {
+  // The unit square cut by the segment x = 1/2, a region point on each side, a free vertex.
+  Pslg X = polygon({Point(0, 0), Point(FT(1, 2), 0), Point(1, 0), Point(1, 1), Point(FT(1, 2), 1), Point(0, 1)});
+  X.segments.push_back({{1, 4}});
+  X.vertices.push_back(Point(FT(1, 4), FT(1, 2)));
+  X.regions = {{Point(FT(1, 5), FT(1, 5)), 10, -1}, {Point(FT(4, 5), FT(4, 5)), 20, -1}};
+  const Field field = constant(1, 0, 1);
+  Mesher mesher(X, Traits(field), Criteria(20, 0.3));
+  mesher.refine_mesh();
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, X, FT(1)); // includes: the interior segment is a union of edges
+  expect_quality(m, mesher, field, 20, 0.3);
+  ASSERT_EQ(m.triangle_attributes.size(), m.triangles.size());
+  bool free_vertex_used = false;
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    EXPECT_EQ(m.triangle_attributes[i], centroid(m, m.triangles[i]).x() < FT(1, 2) ? 10 : 20);
+    for (std::size_t v : m.triangles[i]) free_vertex_used = free_vertex_used || v == 6;
+  }
+  EXPECT_TRUE(free_vertex_used);
+}
+
+TEST(Mesher, ConvexHullOfAPointSet) {
+  Pslg X;
+  X.vertices = {Point(0, 0), Point(3, 1), Point(2, 4), Point(-1, 3), Point(1, 2), Point(FT(1, 2), FT(1, 3))};
+  X.convex_hull = true;
+  const Field field = constant(1, 0, 1);
+  Mesher mesher(X, Traits(field), Criteria(20, 0));
+  mesher.refine_mesh();
+  const Mesh m = mesher.mesh();
+  std::vector<Point> hull;
+  CGAL::convex_hull_2(X.vertices.begin(), X.vertices.end(), std::back_inserter(hull));
+  FT area = 0;
+  for (std::size_t i = 1; i + 1 < hull.size(); ++i) area += cross(hull[0], hull[i], hull[i + 1]) / 2;
+  expect_valid_triangulation(m, X, area);
+  expect_quality(m, mesher, field, 20, 0);
+}
+
+// The bundled domains (data/poly, from Triangle's and UGAWG's distributions) with the presets.
+struct Bundled_case {
+  const char* domain;
+  const char* metric;
+  double radius;
+};
+
+class BundledDomains : public ::testing::TestWithParam<Bundled_case> {};
+
+TEST_P(BundledDomains, ValidMeshMeetingTheBounds) {
+  typedef CGAL::Any_metric_field_2<K> Any;
+  typedef CGAL::Anisotropic_mesher_2<CGAL::Anisotropic_refinement_traits_2<Any>> Any_mesher;
+  const Bundled_case c = GetParam();
+  const std::string file = std::string(AVD_TEST_DATA_DIR) + "/poly/" + c.domain;
+  int first = 1;
+  const Pslg X = CGAL::Anisotropic_Voronoi_2::IO::read_poly<K>(file, &first);
+  CGAL::Anisotropic_Voronoi_2::validate_pslg(X, file, first);
+  const Any field = CGAL::Anisotropic_Voronoi_2::make_metric_field<K>(c.metric);
+  Any_mesher mesher(X, CGAL::Anisotropic_refinement_traits_2<Any>(field), Criteria(20, c.radius), 3000);
+  mesher.refine_mesh();
+  EXPECT_FALSE(mesher.report().budget_exhausted);
+  EXPECT_FALSE(mesher.report().unresolved);
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, X, domain_area(X));
+  std::set<std::array<std::size_t, 3>> forced;
+  for (auto t : mesher.report().forced_triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    forced.insert(t);
+  }
+  const double sn = std::sin(20 * M_PI / 180);
+  CGAL::Anisotropic_voronoi_traits_2<K>::Has_angle_below_2 below;
+  for (auto t : m.triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    if (forced.count(t)) continue;
+    const Point &a = m.vertices[t[0]], &b = m.vertices[t[1]], &d = m.vertices[t[2]];
+    for (const Point& p : {a, b, d, centroid(m, t)}) {
+      EXPECT_FALSE(below(field(p), a, b, d, FT(sn * sn)));
+      if (c.radius > 0) {
+        EXPECT_LE(squared_circumradius(field(p), a, b, d), FT(c.radius) * FT(c.radius));
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Mesher, BundledDomains, ::testing::Values(
+  Bundled_case{"A.poly", "identity", 0},
+  Bundled_case{"face.poly", "const:0.3,0.1,30", 0},
+  Bundled_case{"double_hex3.poly", "identity", 0.1},
+  Bundled_case{"ugawg_cube_cylinder_z0.poly", "polar2:h0=0.05", 0},
+  Bundled_case{"unit_square.poly", "linear:h0=0.02,hx=0.3", 2}));
 
 } // namespace

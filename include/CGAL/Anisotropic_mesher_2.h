@@ -7,10 +7,12 @@
 #include <CGAL/Anisotropic_mesh_criteria_2.h>
 #include <CGAL/Anisotropic_refinement_traits_2.h>
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/convex_hull_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Domain_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Indexed_mesh_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
+#include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
 
 #include <algorithm>
 #include <array>
@@ -29,10 +31,9 @@ namespace Anisotropic_Voronoi_2 {
 
 /*!
  * \ingroup PkgAnisotropicVoronoi2Ref
- * The default order in which violators are treated: those of the largest triangles first
- * (measured by the owners' distance to the Voronoi vertex), as Ruppert's algorithm favours.
- * A policy is a strict weak order on the key the mesher computes: the squared distance from the
- * Voronoi vertex to its owners, as each owner measures it (Section 10's circumradius).
+ * The default order in which violators are treated: those of the largest triangles first, as
+ * Ruppert's algorithm favours. A policy is a strict weak order on the key the mesher computes:
+ * the squared Euclidean distance from the Voronoi vertex to one of its owners.
  */
 struct Largest_violator_first {
   bool operator()(double key_a, double key_b) const { return key_a > key_b; }
@@ -59,7 +60,8 @@ struct Null_mesher_visitor {
  * Edge level: a subsegment ab is encroached when a site w other than a and b is strictly
  * closer (as each measures) than a and b to some point of ab; it is split at its anisotropic
  * midpoint d_a(z) = d_b(z), rounded to a rational point on the segment
- * (Traits::Construct_split_parameter_2). Face level: a Voronoi vertex q in Omega is a violator
+ * (Traits::Construct_split_parameter_2), or on a concentric shell around an input vertex where
+ * segments meet (Traits::Construct_shell_parameter_2). Face level: a Voronoi vertex q in Omega is a violator
  * when it is not wedged or its dual triangle is inverted, has an angle below the bound or is
  * too large, as measured by the metric at the triangle's three vertices and its centroid. q is
  * rounded to a rational point (Traits::Round_point_2), which must lie in a cell of q's owners;
@@ -96,7 +98,7 @@ public:
     std::size_t input_vertices = 0, sites = 0;
     std::size_t segment_splits = 0, violators_inserted = 0, vetoed = 0;
     std::size_t stale_violators = 0;       ///< gone by the time they were treated
-    std::size_t rounding_failures = 0;     ///< rounded point outside the vertex's cells
+    std::size_t rounding_failures = 0;     ///< coarse rounding left the vertex's cells
     bool budget_exhausted = false;         ///< stopped by max_sites
     bool unresolved = false;               ///< violators remained that could not be treated
     double gamma = 1, input_angle_bound_degrees = 60;
@@ -104,11 +106,16 @@ public:
     std::vector<Triangle> forced_triangles; ///< small angles forced by the input, left alone
   };
 
+  /*!
+   * Prepares the refinement of X (checked by validate_pslg(), which throws
+   * Invalid_pslg_error naming the offending items) under `criteria`, stopping at `max_sites`
+   * sites (0: no budget). The metric field may throw Invalid_metric_error at a vertex.
+   */
   Anisotropic_mesher_2(const Pslg& X, const Traits& traits = Traits(), const Criteria& criteria = Criteria(),
                        std::size_t max_sites = 0)
-    : X_(X), traits_(traits), criteria_(criteria), domain_(X), max_sites_(max_sites) {
+    : X_(with_hull(checked(X))), traits_(traits), criteria_(criteria), domain_(X_), max_sites_(max_sites) {
     std::vector<Site_2> sites;
-    for (const Point_2& p : X.vertices) {
+    for (const Point_2& p : X_.vertices) {
       size_metric_.push_back(traits_.size_metric(p));
       sites.emplace_back(p, traits_.diagram_metric(size_metric_.back()));
     }
@@ -117,16 +124,22 @@ public:
     diagram_ = std::make_unique<Diagram>(start);
     report_.input_vertices = sites.size();
     report_.sites = sites.size();
-    for (std::size_t i = 0; i < X.vertices.size(); ++i)
-      marker_.push_back(X.vertex_markers.empty() ? 0 : X.vertex_markers[i]);
-    for (std::size_t s = 0; s < X.segments.size(); ++s)
-      add_subsegment({X.segments[s][0], X.segments[s][1], s, FT(0), FT(1)});
+    for (std::size_t i = 0; i < X_.vertices.size(); ++i)
+      marker_.push_back(X_.vertex_markers.empty() ? 0 : X_.vertex_markers[i]);
+    segments_at_.assign(X_.vertices.size(), 0);
+    for (std::size_t s = 0; s < X_.segments.size(); ++s) {
+      subs_.push_back({X_.segments[s][0], X_.segments[s][1], s, FT(0), FT(1)});
+      ++segments_at_[X_.segments[s][0]];
+      ++segments_at_[X_.segments[s][1]];
+    }
     for (std::size_t i = 0; i < subs_.size(); ++i)
       if (encroached(subs_[i])) encroached_.push_back(i);
     check_input_angles();
   }
 
   const Diagram& diagram() const { return *diagram_; }
+  /// The PSLG refined: the input, with the convex hull edges as segments when it asked for
+  /// its convex hull (or had no segments).
   const Pslg& pslg() const { return X_; }
   const Anisotropic_Voronoi_2::Domain_2<Kernel>& domain() const { return domain_; }
   const Criteria& criteria() const { return criteria_; }
@@ -217,12 +230,10 @@ private:
   };
 
   struct Violator {
-    Point_2 point;                    // rounded Voronoi vertex
+    std::array<Interval_nt<>, 2> box; // around the Voronoi vertex
     std::vector<std::size_t> owners;  // sorted
-    double key;
+    double key;                       // squared Euclidean distance to an owner (the size)
   };
-
-  void add_subsegment(const Subsegment& s) { subs_.push_back(s); }
 
   bool encroached(const Subsegment& s) const {
     const auto& sites = diagram_->sites();
@@ -236,19 +247,26 @@ private:
     return traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b]);
   }
 
-  // Splits subsegment i at its rounded anisotropic midpoint.
+  // Splits subsegment i at its rounded anisotropic midpoint, or on a concentric shell around
+  // its end when that end is an input vertex where segments meet and the other end is not.
   void split(std::size_t i) {
     Subsegment s = subs_[i];
     const auto& sites = diagram_->sites();
-    const FT t = traits_.construct_split_parameter_2_object()(sites[s.a], sites[s.b], s.ta, s.tb);
     const Point_2 &A = X_.vertices[X_.segments[s.segment][0]], &B = X_.vertices[X_.segments[s.segment][1]];
+    FT t = traits_.construct_split_parameter_2_object()(sites[s.a], sites[s.b], s.ta, s.tb);
+    const bool a_corner = is_corner(s.a), b_corner = is_corner(s.b);
+    if (a_corner != b_corner) {
+      const std::size_t apex = a_corner ? s.a : s.b;
+      const double length = std::sqrt(CGAL::to_double(sites[apex].metric.squared_length(B - A)));
+      t = traits_.construct_shell_parameter_2_object()(t, a_corner ? s.ta : s.tb, length, s.ta, s.tb);
+    }
     const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
     const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
     subs_[i].alive = false;
     const std::size_t iz = insert_site(z, marker);
     ++report_.segment_splits;
     for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
-      add_subsegment(half);
+      subs_.push_back(half);
       if (encroached(half)) encroached_.push_back(subs_.size() - 1);
     }
   }
@@ -271,13 +289,23 @@ private:
   // Treats a violator: false when it is stale or cannot be inserted.
   bool treat(const Violator& v) {
     // The rounded point must lie in the closure of a cell owned by the vertex's owners: else
-    // the vertex is gone (a later site took its place) or the rounding left its cells.
-    const std::vector<std::size_t> at = diagram_->locate(v.point);
-    if (!std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end())) {
-      ++report_.stale_violators;
-      return false;
+    // the vertex is gone (a later site took its place) or the rounding left its cells. The
+    // coarse rounding is tried first, then the full one.
+    const typename Traits::Round_point_2 round = traits_.round_point_2_object();
+    auto in_cells = [&](const Point_2& p) {
+      const std::vector<std::size_t> at = diagram_->locate(p);
+      return std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end());
+    };
+    Point_2 p = round(v.box, std::sqrt(v.key));
+    if (!in_cells(p)) {
+      p = round(v.box, 0);
+      if (!in_cells(p)) {
+        ++report_.stale_violators;
+        return false;
+      }
+      ++report_.rounding_failures;
     }
-    const Site_2 s(v.point, traits_.diagram_metric(traits_.size_metric(v.point)));
+    const Site_2 s(p, traits_.diagram_metric(traits_.size_metric(p)));
     bool vetoed = false;
     for (std::size_t j = 0; j < subs_.size(); ++j)
       if (subs_[j].alive && encroaches(s, subs_[j])) {
@@ -291,7 +319,7 @@ private:
       split(j);
       return true;
     }
-    insert_site(v.point, 0);
+    insert_site(p, 0);
     ++report_.violators_inserted;
     return true;
   }
@@ -339,9 +367,11 @@ private:
         else violator = true;
       }
       if (!violator) return;
-      Violator x{traits_.round_point_2_object()(diagram_->backend().to_interval(v->point())), o, 0};
+      Violator x{diagram_->backend().to_interval(v->point()), o, 0};
       std::sort(x.owners.begin(), x.owners.end());
-      x.key = CGAL::to_double(diagram_->sites()[o[0]].squared_distance(x.point));
+      const auto& w = diagram_->sites()[o[0]].point;
+      const double dx = CGAL::to_double(w.x()) - x.box[0].inf(), dy = CGAL::to_double(w.y()) - x.box[1].inf();
+      x.key = dx * dx + dy * dy;
       found.push_back(x);
     });
     std::stable_sort(found.begin(), found.end(),
@@ -364,6 +394,9 @@ private:
     }
     return false;
   }
+
+  // An input vertex where two or more input segments meet.
+  bool is_corner(std::size_t v) const { return v < segments_at_.size() && segments_at_[v] >= 2; }
 
   bool is_subsegment(std::size_t a, std::size_t b) const {
     for (const Subsegment& s : subs_)
@@ -413,6 +446,40 @@ private:
     return true;
   }
 
+  static const Pslg& checked(const Pslg& X) {
+    Anisotropic_Voronoi_2::validate_pslg(X, "the PSLG");
+    return X;
+  }
+
+  // With `convex_hull` (or no segments at all) the hull edges become segments (marker 1, as
+  // Triangle marks the hull), split at the input vertices that lie on them: they bound Omega,
+  // so they must be protected from encroachment like any other segment.
+  static Pslg with_hull(Pslg X) {
+    if (!X.convex_hull && !X.segments.empty()) return X;
+    std::vector<Point_2> hull;
+    CGAL::convex_hull_2(X.vertices.begin(), X.vertices.end(), std::back_inserter(hull));
+    std::set<std::pair<std::size_t, std::size_t>> present;
+    for (const auto& s : X.segments) present.insert(std::minmax(s[0], s[1]));
+    for (std::size_t h = 0; hull.size() > 2 && h < hull.size(); ++h) {
+      const Point_2 &p = hull[h], &q = hull[(h + 1) % hull.size()];
+      std::vector<std::pair<FT, std::size_t>> on; // input vertices on pq, by distance from p
+      for (std::size_t i = 0; i < X.vertices.size(); ++i) {
+        const Point_2& r = X.vertices[i];
+        if (CGAL::collinear(p, q, r) && !CGAL::collinear_are_strictly_ordered_along_line(r, p, q) &&
+            !CGAL::collinear_are_strictly_ordered_along_line(p, q, r))
+          on.emplace_back(CGAL::squared_distance(p, r), i);
+      }
+      std::sort(on.begin(), on.end());
+      for (std::size_t k = 0; k + 1 < on.size(); ++k)
+        if (present.insert(std::minmax(on[k].second, on[k + 1].second)).second) {
+          X.segments.push_back({{on[k].second, on[k + 1].second}});
+          if (!X.segment_markers.empty()) X.segment_markers.push_back(1);
+        }
+    }
+    X.convex_hull = false;
+    return X;
+  }
+
   Point_2 centroid(const Triangle& t) const {
     const Point_2 &a = point(t[0]), &b = point(t[1]), &c = point(t[2]);
     return Point_2((a.x() + b.x() + c.x()) / 3, (a.y() + b.y() + c.y()) / 3);
@@ -427,6 +494,7 @@ private:
   std::vector<Metric_2> size_metric_;
   std::vector<int> marker_;
   std::vector<Subsegment> subs_;
+  std::vector<std::size_t> segments_at_; // input segments at each input vertex
   std::deque<std::size_t> encroached_;
   std::deque<Violator> violators_;
   bool done_ = false, scanned_without_progress_ = false;

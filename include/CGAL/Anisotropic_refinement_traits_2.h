@@ -20,9 +20,8 @@ namespace CGAL {
  *
  * `MetricField` is a model of `AnisotropicMetricField_2`; `Backend` chooses the arrangement
  * traits of the loose diagram the mesher refines. With `determinant_normalized` (the default,
- * Section 9's variant) the diagram is defined by M' = (det M)^(-1/2) M while M judges sizes;
- * M' is an exact positive multiple of M (the factor is rounded to a double, then made exact), so
- * both measure the same angles.
+ * Section 9's variant) the diagram is defined by M' = (det M)^(-1/2) M while M judges sizes and
+ * angles (see diagram_metric() for its rounding).
  */
 template <class MetricField,
           class Backend_ = Anisotropic_Voronoi_2::Algebraic_segment_backend<typename MetricField::Kernel>>
@@ -46,11 +45,21 @@ public:
   /// M(p): judges sizes and angles.
   Metric_2 size_metric(const Point_2& p) const { return field_(p); }
 
-  /// The metric that site p measures with in the diagram, given M(p): M'(p) or M(p).
+  /*!
+   * The metric that a site measures with in the diagram, given M at the site: M'(p) or M(p),
+   * with each entry rounded to 20 significant bits (more if that would break positive
+   * definiteness). The diagram only needs each site's metric to be fixed; short entries keep
+   * the bisector polynomials small, which is what the exact curve analyses pay for. The
+   * criteria judge triangles with M itself, exactly.
+   */
   Metric_2 diagram_metric(const Metric_2& M) const {
-    if (!normalized_) return M;
-    const FT c(1.0 / std::sqrt(CGAL::to_double(M.determinant())));
-    return Metric_2(c * M.m11(), c * M.m12(), c * M.m22());
+    const double c = normalized_ ? 1.0 / std::sqrt(CGAL::to_double(M.determinant())) : 1.0;
+    for (int bits = 20; bits < 53; bits += 11) {
+      const double a = round(c * CGAL::to_double(M.m11()), bits), b = round(c * CGAL::to_double(M.m12()), bits),
+                   d = round(c * CGAL::to_double(M.m22()), bits);
+      if (a > 0 && FT(a) * FT(d) > FT(b) * FT(b)) return Metric_2(FT(a), FT(b), FT(d));
+    }
+    return normalized_ ? Metric_2(FT(c) * M.m11(), FT(c) * M.m12(), FT(c) * M.m22()) : M;
   }
 
   /*!
@@ -107,28 +116,63 @@ public:
       const auto D = b.point - a.point;
       const double rho = std::sqrt(CGAL::to_double(b.metric.squared_length(D)) /
                                    CGAL::to_double(a.metric.squared_length(D)));
-      const double len = CGAL::to_double(tb - ta);
-      int k = 10 - static_cast<int>(std::floor(std::log2(len))); // 2^-k <= len / 1024
-      const FT step = FT(std::ldexp(1.0, -k));
-      FT t = FT(std::ldexp(std::round(std::ldexp(CGAL::to_double(ta) + len * rho / (1 + rho), k)), -k));
-      return (std::min)((std::max)(t, ta + step), tb - step);
+      return round_parameter(CGAL::to_double(ta) + CGAL::to_double(tb - ta) * rho / (1 + rho), ta, tb);
     }
   };
 
-  /// A rational point in the interval box of an algebraic point (its centre, as doubles): the
-  /// insertion point for a Voronoi vertex. The mesher checks that it lies in a cell of the
-  /// vertex's owners before inserting it.
+  /*!
+   * Concentric shells (as Ruppert's algorithm and Triangle use them around small input
+   * angles): for a subsegment [ta, tb] with one end at the input vertex at parameter `t_apex`,
+   * the parameter at a power-of-two distance from that vertex, as it measures (the whole input
+   * segment has length `length` in its metric), nearest to the midpoint parameter `t`, rounded
+   * as Construct_split_parameter_2 rounds. Subsegments that meet at the vertex then keep equal
+   * lengths and stop encroaching upon each other.
+   */
+  struct Construct_shell_parameter_2 {
+    FT operator()(const FT& t, const FT& t_apex, double length, const FT& ta, const FT& tb) const {
+      const double from_apex = std::abs(CGAL::to_double(t - t_apex)) * length;
+      const double shell = std::ldexp(1.0, static_cast<int>(std::lround(std::log2(from_apex)))) / length;
+      return round_parameter(CGAL::to_double(t_apex) + (t > t_apex ? shell : -shell), ta, tb);
+    }
+  };
+
+  /*!
+   * A rational point near an algebraic point given by an interval box: the insertion point for
+   * a Voronoi vertex. The centre of the box is rounded to the dyadic grid of step at most
+   * `scale`/1024 (`scale` > 0: the distance to the vertex's owners, so the point moves by a
+   * thousandth of the triangle's size at most), or taken as it is with `scale` = 0. The mesher
+   * checks that the point lies in a cell of the vertex's owners before inserting it, and falls
+   * back to `scale` = 0 when the coarse point does not.
+   */
   struct Round_point_2 {
-    Point_2 operator()(const std::array<Interval_nt<>, 2>& box) const {
-      return Point_2(FT(0.5 * box[0].inf() + 0.5 * box[0].sup()), FT(0.5 * box[1].inf() + 0.5 * box[1].sup()));
+    Point_2 operator()(const std::array<Interval_nt<>, 2>& box, double scale) const {
+      const double x = 0.5 * box[0].inf() + 0.5 * box[0].sup(), y = 0.5 * box[1].inf() + 0.5 * box[1].sup();
+      if (!(scale > 0)) return Point_2(FT(x), FT(y));
+      const int k = 10 - static_cast<int>(std::floor(std::log2(scale)));
+      return Point_2(FT(std::ldexp(std::round(std::ldexp(x, k)), -k)), FT(std::ldexp(std::round(std::ldexp(y, k)), -k)));
     }
   };
 
   Is_encroached_2 is_encroached_2_object() const { return {}; }
   Construct_split_parameter_2 construct_split_parameter_2_object() const { return {}; }
+  Construct_shell_parameter_2 construct_shell_parameter_2_object() const { return {}; }
   Round_point_2 round_point_2_object() const { return {}; }
 
 private:
+  // t rounded to the dyadic grid of step at most (tb-ta)/1024, at least one step inside.
+  static FT round_parameter(double t, const FT& ta, const FT& tb) {
+    const int k = 10 - static_cast<int>(std::floor(std::log2(CGAL::to_double(tb - ta))));
+    const FT step(std::ldexp(1.0, -k));
+    const FT r(std::ldexp(std::round(std::ldexp(t, k)), -k));
+    return (std::min)((std::max)(r, ta + step), tb - step);
+  }
+
+  static double round(double v, int bits) {
+    int e;
+    const double m = std::frexp(v, &e); // v = m 2^e, 1/2 <= |m| < 1
+    return std::ldexp(std::round(std::ldexp(m, bits)), e - bits);
+  }
+
   MetricField field_;
   bool normalized_;
 };
