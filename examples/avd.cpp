@@ -2,6 +2,7 @@
 // Exit status: 0 success, 1 bad input (file contents, missing file), 2 bad usage.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_sites.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/write_svg.h>
@@ -23,7 +24,7 @@ namespace AV = CGAL::Anisotropic_Voronoi_2;
 typedef std::chrono::steady_clock Clock;
 
 const char* const usage =
-    "usage: avd SITES.txt [--box XMIN YMIN XMAX YMAX] [--backend algebraic|conic]\n"
+    "usage: avd SITES.txt [--box XMIN YMIN XMAX YMAX] [--backend algebraic|bisector|conic]\n"
     "           [--svg FILE] [--isocontours] [--dual] [--locate POINTS.txt]\n"
     "           [--method envelope|loose]\n"
     "SITES.txt: one site `x y m11 m12 m22` per line, `#` starts a comment.\n"
@@ -66,8 +67,8 @@ Options parse_options(int argc, char** argv) {
       o.box = Box(Point(c[0], c[1]), Point(c[2], c[3]));
     } else if (a == "--backend") {
       o.backend = value(i);
-      if (o.backend != "algebraic" && o.backend != "conic")
-        throw Usage_error("unknown backend '" + o.backend + "' (available: algebraic, conic)");
+      if (o.backend != "algebraic" && o.backend != "bisector" && o.backend != "conic")
+        throw Usage_error("unknown backend '" + o.backend + "' (available: algebraic, bisector, conic)");
     } else if (a == "--method") {
       o.method = value(i);
       if (o.method != "envelope" && o.method != "loose")
@@ -219,6 +220,8 @@ int main(int argc, char** argv) {
     const Input in = read_input(o);
     if (o.backend == "conic")
       run<AV::Conic_backend<K>>(o, in, start);
+    else if (o.backend == "bisector")
+      run<AV::Bisector_conic_backend<K>>(o, in, start);
     else
       run<AV::Algebraic_segment_backend<K>>(o, in, start);
   } catch (const std::exception& e) {

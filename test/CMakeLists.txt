@@ -37,6 +37,10 @@ if(TARGET avd)
                -DSTDOUT_FILE=square4.expected "-DSTDERR_REGEX=dual triangles: +2")
   avd_cli_test(locate_aniso 0 "-DARGS=aniso.txt|--locate|aniso_points.txt"
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=orphans: +1")
+  avd_cli_test(locate_aniso_bisector 0 "-DARGS=aniso.txt|--backend|bisector|--locate|aniso_points.txt"
+               -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=backend: +bisector")
+  avd_cli_test(default_bisector 0 "-DARGS=${PROJECT_SOURCE_DIR}/data/default_sites.txt|--backend|bisector"
+               "-DSTDOUT_REGEX=arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
   avd_cli_test(locate_aniso_conic 0 "-DARGS=aniso.txt|--backend|conic|--locate|aniso_points.txt"
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=backend: +conic")
   avd_cli_test(locate_square_loose 0 "-DARGS=square4.txt|--method|loose|--locate|square4_points.txt"
@@ -92,6 +96,7 @@ if(TARGET avd)
                "-DSTDERR_REGEX=^avd: --isocontours needs --svg")
 endif()
 avd_add_test(test_conic_backend)
+avd_add_test(test_bisector_conic_traits)
 
 # The avmesh tool on bundled domains (data/poly) and small files of test/data.
 if(TARGET avmesh)
@@ -115,6 +120,11 @@ if(TARGET avmesh)
     "-DSTDOUT_REGEX=forced by input: +[1-9][0-9]* triangles.*complete: +yes")
   avmesh_cli_test(budget 0 "-DARGS=${poly}/unit_square.poly|--max-radius|0.01|--max-sites|50|--output|${out}/budget"
     "-DSTDOUT_REGEX=sites: +50 .*complete: +no \\(--max-sites" "-DSTDERR_REGEX=stopped at --max-sites 50")
+  avmesh_cli_test(background_mesh 0
+    "-DARGS=${poly}/unit_square.poly|--metric|file:background/square|--output|${out}/bg|--format|vtu"
+    "-DSTDOUT_REGEX=metric: +background/square.*complete: +yes")
+  avmesh_cli_test(convex_hull 0 "-DARGS=${poly}/box.poly|--convex-hull|--output|${out}/box|--format|node"
+    "-DSTDOUT_REGEX=input: .*8 vertices, 5 segments, 1 holes.*complete: +yes")
   avmesh_cli_test(missing_file 1 -DARGS=no_such.poly "-DSTDERR_REGEX=^avmesh: no_such.poly: cannot open")
   avmesh_cli_test(bad_number 1 -DARGS=poly_bad/number.poly
     "-DSTDERR_REGEX=^avmesh: poly_bad/number.poly:3: bad number 'nan'")

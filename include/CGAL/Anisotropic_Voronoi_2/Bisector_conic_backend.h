@@ -1,0 +1,189 @@
+// Arrangement backend on Bisector_conic_traits_2 (exact, interval-filtered conic arcs).
+// Model of the concept AnisotropicVoronoiBackend_2.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_BISECTOR_CONIC_BACKEND_H
+#define CGAL_ANISOTROPIC_VORONOI_2_BISECTOR_CONIC_BACKEND_H
+
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_traits_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
+
+#include <boost/variant.hpp>
+
+#include <array>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * \cgalModels `AnisotropicVoronoiBackend_2`
+ *
+ * Backend on `Bisector_conic_traits_2`. A bisector is clipped to the box by the traits'
+ * `Make_x_monotone_2` on the conic inside the closed box; the pieces lying on a box side are
+ * left out. Signs of conics at points are interval-filtered and exact.
+ */
+template <class K>
+class Bisector_conic_backend {
+  typedef internal::bisector_conic::Algebraic_x Algebraic_x;
+  typedef internal::bisector_conic::Y_formula Y_formula;
+
+public:
+  typedef Bisector_conic_traits_2 Arr_traits;
+  typedef typename Arr_traits::Point_2 Point_2;
+  typedef typename Arr_traits::X_monotone_curve_2 X_monotone_curve_2;
+  typedef typename Arr_traits::Curve_2 Curve_2;
+  typedef typename Arr_traits::Rational Rational;
+  typedef typename K::FT FT;
+  typedef typename K::Iso_rectangle_2 Box_2;
+  /// a x^2 + b xy + c y^2 + d x + e y + f with rational coefficients.
+  typedef std::array<FT, 6> Conic_coefficients;
+  typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
+
+  static const char* name() { return "bisector"; }
+
+  const Arr_traits& arr_traits() const { return traits_; }
+
+  Point_2 point(const FT& x, const FT& y) const {
+    return Point_2(internal::to_gmpq(x), internal::to_gmpq(y));
+  }
+
+  std::pair<double, double> to_double(const Point_2& p) const { return p.to_double(); }
+
+  std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const {
+    return {{p.x_interval(), p.y_interval()}};
+  }
+
+  /// The four sides of the box, each with the side of it where the box lies
+  /// (ON_POSITIVE_SIDE: above a horizontal side, left of a vertical one).
+  std::vector<std::pair<X_monotone_curve_2, Oriented_side>> box_sides(const Box_2& b) const {
+    const Rational x0 = internal::to_gmpq(b.xmin()), x1 = internal::to_gmpq(b.xmax()),
+                   y0 = internal::to_gmpq(b.ymin()), y1 = internal::to_gmpq(b.ymax());
+    return {{segment(x0, y0, x1, y0), ON_POSITIVE_SIDE}, {segment(x0, y1, x1, y1), ON_NEGATIVE_SIDE},
+            {segment(x0, y0, x0, y1), ON_NEGATIVE_SIDE}, {segment(x1, y0, x1, y1), ON_POSITIVE_SIDE}};
+  }
+
+  /// The zero set of the conic inside the closed box, without the pieces on its sides.
+  /// Throws Backend_error for the zero polynomial.
+  template <class OutputIterator>
+  OutputIterator clip_to_box(const Conic_coefficients& c, const Box_2& b,
+                             OutputIterator out) const {
+    const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(c);
+    if (std::all_of(z.begin(), z.end(), [](const Gmpz& v) { return v == 0; }))
+      throw Backend_error("bisector conic backend: the zero polynomial has no curve");
+    const Rational x0 = internal::to_gmpq(b.xmin()), x1 = internal::to_gmpq(b.xmax()),
+                   y0 = internal::to_gmpq(b.ymin()), y1 = internal::to_gmpq(b.ymax());
+    std::vector<boost::variant<Point_2, X_monotone_curve_2>> parts;
+    traits_.make_x_monotone_2_object()(Curve_2(std::make_shared<const Conic_2>(z), x0, y0, x1, y1),
+                                       std::back_inserter(parts));
+    for (const auto& part : parts) {
+      if (const Point_2* p = boost::get<Point_2>(&part)) {
+        *out++ = Curve_or_point(*p);
+        continue;
+      }
+      const X_monotone_curve_2& cv = boost::get<X_monotone_curve_2>(part);
+      bool on_side;
+      if (cv.is_vertical()) {
+        on_side = compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL;
+      } else {
+        const Algebraic_x q(internal::bisector_conic::rational_between(cv.left().x(), cv.right().x()));
+        on_side = compare_y(cv.y(), Y_formula(y0), q) == EQUAL ||
+                  compare_y(cv.y(), Y_formula(y1), q) == EQUAL;
+      }
+      if (!on_side) *out++ = Curve_or_point(cv);
+    }
+    return out;
+  }
+
+  /// Sign of the conic polynomial at p, exact (intervals first).
+  Sign sign_at(const Conic_coefficients& c, const Point_2& p) const {
+    const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(c);
+    int first = 0;
+    while (first < 6 && z[first] == 0) ++first;
+    if (first == 6) return ZERO;
+    const Conic_2 f(z); // normalised to a positive first coefficient
+    return CGAL::sign(z[first]) *
+           internal::bisector_conic::sign_of_conic_at(f, p.x(), p.y(), p.y_interval());
+  }
+
+  /// A point in the relative interior of a bounded x-monotone curve, with a rational x (a
+  /// rational y on vertical segments).
+  Point_2 interior_point(const X_monotone_curve_2& cv) const {
+    if (!cv.is_vertical())
+      return Point_2(Algebraic_x(internal::bisector_conic::rational_between(cv.left().x(),
+                                                                           cv.right().x())),
+                     cv.y());
+    const Algebraic_x& x = cv.left().x();
+    const Y_formula &lo = cv.left().y(), &hi = cv.right().y();
+    Rational a(cv.left().y_interval().inf()), b(cv.right().y_interval().sup());
+    for (;;) { // bisection with exact tests: lo < t < hi
+      const Rational t = (a + b) / 2;
+      if (compare_y(Y_formula(t), lo, x) != LARGER) a = t;
+      else if (compare_y(Y_formula(t), hi, x) != SMALLER) b = t;
+      else return Point_2(x, Y_formula(t));
+    }
+  }
+
+  bool is_vertical(const X_monotone_curve_2& cv) const { return cv.is_vertical(); }
+
+  /*!
+   * Does the line a x + b y + c = 0 meet the relative interior of cv (tangency included)?
+   * Along a vertical segment the line is linear; otherwise the candidates are the roots of
+   * the resultant of cv's support and the line in the open x-range of cv, and a candidate is
+   * a meeting point iff cv and the line have the same y there.
+   */
+  bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
+                           const Conic_coefficients&) const {
+    const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
+    if (cv.is_vertical()) {
+      const Sign s0 = sign_at(lin, cv.left()), s1 = sign_at(lin, cv.right());
+      return s0 * s1 < 0 || (s0 == ZERO && s1 == ZERO);
+    }
+    const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(lin);
+    const auto line = std::make_shared<const Conic_2>(z);
+    if (line->degree_in_y() == 0) { // x = x0 crosses cv iff x0 is inside its x-range
+      const Algebraic_x x0(Rational(-z[5], z[3]));
+      return compare(cv.left().x(), x0) == SMALLER && compare(x0, cv.right().x()) == SMALLER;
+    }
+    const Y_formula on_line(line, 0);
+    const auto r = internal::bisector_conic::resultant_y(*cv.support(), *line);
+    if (CGAL::is_zero(r)) // the line is a component of the support
+      return compare_y(cv.y(), on_line, Algebraic_x(internal::bisector_conic::rational_between(
+                                            cv.left().x(), cv.right().x()))) == EQUAL;
+    for (const auto& x : internal::bisector_conic::real_roots(r))
+      if (compare(cv.left().x(), x.first) == SMALLER && compare(x.first, cv.right().x()) == SMALLER &&
+          compare_y(cv.y(), on_line, x.first) == EQUAL)
+        return true;
+    return false;
+  }
+
+private:
+  typedef typename Arr_traits::Conic_2 Conic_2;
+
+  static Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
+    return internal::bisector_conic::compare(a, b);
+  }
+  static Comparison_result compare(const Algebraic_x& a, const Rational& b) {
+    return internal::bisector_conic::compare(a, b);
+  }
+  static Comparison_result compare_y(const Y_formula& a, const Y_formula& b, const Algebraic_x& x) {
+    return internal::bisector_conic::compare_y(a, b, x);
+  }
+
+  X_monotone_curve_2 segment(const Rational& px, const Rational& py, const Rational& qx,
+                             const Rational& qy) const {
+    std::vector<boost::variant<Point_2, X_monotone_curve_2>> parts;
+    traits_.make_x_monotone_2_object()(Curve_2::segment(px, py, qx, qy), std::back_inserter(parts));
+    CGAL_assertion(parts.size() == 1);
+    return boost::get<X_monotone_curve_2>(parts.front());
+  }
+
+  Arr_traits traits_;
+};
+
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif

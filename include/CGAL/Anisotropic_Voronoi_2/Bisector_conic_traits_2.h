@@ -1,0 +1,490 @@
+// Exact, filtered arrangement traits for arcs of conics with integer coefficients (bisectors
+// d_u^2 = d_v^2, lines) and segments: the geometry of issue 5.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_BISECTOR_CONIC_TRAITS_2_H
+#define CGAL_ANISOTROPIC_VORONOI_2_BISECTOR_CONIC_TRAITS_2_H
+
+#include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Point_and_arcs.h>
+#include <CGAL/Arr_tags.h>
+#include <CGAL/tags.h>
+
+#include <boost/variant.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * \cgalModels `ArrangementTraits_2` (bounded curves: every side category is
+ * `Arr_oblivious_side_tag`)
+ *
+ * Arrangement traits for pieces of conics a x^2 + b xy + c y^2 + d x + e y + f with integer
+ * coefficients inside closed boxes, and for segments between rational points.
+ *
+ * A point keeps how it was made: its x is an algebraic number of CGAL's univariate algebraic
+ * kernel on `Gmpz` (rational, or a root of a resultant of two curves, of degree at most 4),
+ * its y the branch of a curve through it, y = (u(x) + s sqrt(w(x))) / v(x). An x-monotone
+ * curve is a branch of its conic between two points, or a vertical segment. Every predicate
+ * first compares cached interval enclosures; only when they overlap does it decide exactly:
+ * comparisons of y at one x become signs of integer polynomials at an algebraic number (the
+ * kernel's `Sign_at_1`), x-coordinates are compared by the kernel. No double is trusted.
+ * `Bisector_conic_filter` switches the filter off and counts its failures.
+ *
+ * Two distinct curves with a common component (a line pair containing another curve) are
+ * not supported: `Intersect_2` throws `Backend_error` for them.
+ */
+class Bisector_conic_traits_2 {
+  typedef internal::bisector_conic::Algebraic_x Algebraic_x;
+  typedef internal::bisector_conic::Y_formula Y_formula;
+  typedef internal::bisector_conic::Interval Interval;
+  typedef internal::bisector_conic::Polynomial_1 Polynomial_1;
+
+public:
+  typedef internal::bisector_conic::Integer Integer;
+  typedef internal::bisector_conic::Rational Rational;
+  typedef internal::bisector_conic::Conic_2 Conic_2;
+  typedef internal::bisector_conic::Point_2 Point_2;
+  typedef internal::bisector_conic::X_monotone_curve_2 X_monotone_curve_2;
+  typedef internal::bisector_conic::Curve_2 Curve_2;
+  typedef unsigned int Multiplicity;
+
+  typedef Tag_true Has_left_category;
+  typedef Tag_true Has_merge_category;
+  typedef Tag_false Has_do_intersect_category;
+  typedef Arr_oblivious_side_tag Left_side_category;
+  typedef Arr_oblivious_side_tag Bottom_side_category;
+  typedef Arr_oblivious_side_tag Top_side_category;
+  typedef Arr_oblivious_side_tag Right_side_category;
+
+  struct Compare_x_2 {
+    Comparison_result operator()(const Point_2& p, const Point_2& q) const {
+      if (p.is_identical(q)) return EQUAL;
+      return internal::bisector_conic::compare(p.x(), q.x());
+    }
+  };
+
+  struct Compare_xy_2 {
+    Comparison_result operator()(const Point_2& p, const Point_2& q) const {
+      if (p.is_identical(q)) return EQUAL;
+      const Comparison_result r = internal::bisector_conic::compare(p.x(), q.x());
+      if (r != EQUAL) return r;
+      return internal::bisector_conic::compare_y(p.y(), q.y(), p.x());
+    }
+  };
+
+  struct Construct_min_vertex_2 {
+    const Point_2& operator()(const X_monotone_curve_2& cv) const { return cv.left(); }
+  };
+  struct Construct_max_vertex_2 {
+    const Point_2& operator()(const X_monotone_curve_2& cv) const { return cv.right(); }
+  };
+  struct Is_vertical_2 {
+    bool operator()(const X_monotone_curve_2& cv) const { return cv.is_vertical(); }
+  };
+
+  /// Precondition: p is in the closed x-range of cv.
+  struct Compare_y_at_x_2 {
+    Comparison_result operator()(const Point_2& p, const X_monotone_curve_2& cv) const {
+      if (p.is_identical(cv.left()) || p.is_identical(cv.right())) return EQUAL;
+      if (!cv.is_vertical()) return internal::bisector_conic::compare_y(p.y(), cv.y(), p.x());
+      if (internal::bisector_conic::compare_y(p.y(), cv.left().y(), p.x()) == SMALLER)
+        return SMALLER;
+      if (internal::bisector_conic::compare_y(p.y(), cv.right().y(), p.x()) == LARGER)
+        return LARGER;
+      return EQUAL;
+    }
+  };
+
+  /// Compares cv1 and cv2 just left of p, which both contain and both extend left of (a
+  /// vertical curve with top end p counts as below the others).
+  struct Compare_y_at_x_left_2 {
+    Comparison_result operator()(const X_monotone_curve_2& cv1, const X_monotone_curve_2& cv2,
+                                 const Point_2& p) const {
+      return compare_beside(cv1, cv2, p, false);
+    }
+  };
+
+  /// Compares cv1 and cv2 just right of p, which both contain and both extend right of (a
+  /// vertical curve with bottom end p counts as above the others).
+  struct Compare_y_at_x_right_2 {
+    Comparison_result operator()(const X_monotone_curve_2& cv1, const X_monotone_curve_2& cv2,
+                                 const Point_2& p) const {
+      return compare_beside(cv1, cv2, p, true);
+    }
+  };
+
+  struct Equal_2 {
+    bool operator()(const Point_2& p, const Point_2& q) const {
+      return Compare_xy_2()(p, q) == EQUAL;
+    }
+    bool operator()(const X_monotone_curve_2& c1, const X_monotone_curve_2& c2) const {
+      if (c1.is_vertical() != c2.is_vertical() || !(*this)(c1.left(), c2.left()) ||
+          !(*this)(c1.right(), c2.right()))
+        return false;
+      if (c1.is_vertical() || c1.y().same_as(c2.y())) return true;
+      // Distinct supports agree along a whole arc only on a common component.
+      if (!CGAL::is_zero(internal::bisector_conic::resultant_y(*c1.support(), *c2.support())))
+        return false;
+      const Algebraic_x q(internal::bisector_conic::rational_between(c1.left().x(), c1.right().x()));
+      return internal::bisector_conic::compare_y(c1.y(), c2.y(), q) == EQUAL;
+    }
+  };
+
+  /// Writes the x-monotone arcs and isolated points of the curve (variants of Point_2 and
+  /// X_monotone_curve_2).
+  struct Make_x_monotone_2 {
+    template <class OutputIterator>
+    OutputIterator operator()(const Curve_2& cv, OutputIterator oi) const {
+      return make_x_monotone(cv, oi);
+    }
+  };
+
+  struct Split_2 {
+    void operator()(const X_monotone_curve_2& cv, const Point_2& p, X_monotone_curve_2& c1,
+                    X_monotone_curve_2& c2) const {
+      CGAL_precondition(Compare_xy_2()(cv.left(), p) == SMALLER &&
+                        Compare_xy_2()(p, cv.right()) == SMALLER);
+      c1 = cv.with_ends(cv.left(), p);
+      c2 = cv.with_ends(p, cv.right());
+    }
+  };
+
+  /// Writes the intersections in xy order: pairs of Point_2 and Multiplicity (0 when
+  /// unknown, 1 for a crossing, the order of contact for a tangency), or overlapping
+  /// X_monotone_curve_2.
+  struct Intersect_2 {
+    template <class OutputIterator>
+    OutputIterator operator()(const X_monotone_curve_2& cv1, const X_monotone_curve_2& cv2,
+                              OutputIterator oi) const {
+      return intersect(cv1, cv2, oi);
+    }
+  };
+
+  struct Are_mergeable_2 {
+    bool operator()(const X_monotone_curve_2& c1, const X_monotone_curve_2& c2) const {
+      if (c1.is_vertical() != c2.is_vertical() || *c1.support() != *c2.support()) return false;
+      if (c1.is_vertical() ? Compare_x_2()(c1.left(), c2.left()) != EQUAL
+                           : !c1.y().same_as(c2.y()))
+        return false;
+      const Equal_2 eq;
+      const Point_2* shared = eq(c1.right(), c2.left()) ? &c1.right()
+                            : eq(c2.right(), c1.left()) ? &c2.right() : nullptr;
+      if (shared == nullptr) return false;
+      // Never across a point where the two branches of the conic meet.
+      return c1.is_vertical() || c1.y().branch() == 0 ||
+             internal::bisector_conic::sign_at(c1.support()->disc(), shared->x()) != ZERO;
+    }
+  };
+
+  struct Merge_2 {
+    void operator()(const X_monotone_curve_2& c1, const X_monotone_curve_2& c2,
+                    X_monotone_curve_2& c) const {
+      CGAL_precondition(Are_mergeable_2()(c1, c2));
+      c = Equal_2()(c1.right(), c2.left()) ? c1.with_ends(c1.left(), c2.right())
+                                           : c1.with_ends(c2.left(), c1.right());
+    }
+  };
+
+  Compare_x_2 compare_x_2_object() const { return {}; }
+  Compare_xy_2 compare_xy_2_object() const { return {}; }
+  Construct_min_vertex_2 construct_min_vertex_2_object() const { return {}; }
+  Construct_max_vertex_2 construct_max_vertex_2_object() const { return {}; }
+  Is_vertical_2 is_vertical_2_object() const { return {}; }
+  Compare_y_at_x_2 compare_y_at_x_2_object() const { return {}; }
+  Compare_y_at_x_left_2 compare_y_at_x_left_2_object() const { return {}; }
+  Compare_y_at_x_right_2 compare_y_at_x_right_2_object() const { return {}; }
+  Equal_2 equal_2_object() const { return {}; }
+  Make_x_monotone_2 make_x_monotone_2_object() const { return {}; }
+  Split_2 split_2_object() const { return {}; }
+  Intersect_2 intersect_2_object() const { return {}; }
+  Are_mergeable_2 are_mergeable_2_object() const { return {}; }
+  Merge_2 merge_2_object() const { return {}; }
+
+private:
+  typedef std::pair<Point_2, Multiplicity> Intersection_point;
+  typedef boost::variant<Intersection_point, X_monotone_curve_2> Intersection_result;
+  typedef boost::variant<Point_2, X_monotone_curve_2> Make_x_monotone_result;
+
+  static Comparison_result cmp_y(const Y_formula& a, const Y_formula& b, const Algebraic_x& x) {
+    return internal::bisector_conic::compare_y(a, b, x);
+  }
+  static Comparison_result cmp(const Algebraic_x& a, const Algebraic_x& b) {
+    return internal::bisector_conic::compare(a, b);
+  }
+
+  // x-candidates where two different non-vertical arcs may meet: the roots of their
+  // resultant, or of the discriminant for the two branches of one conic.
+  static Polynomial_1 meeting_polynomial(const X_monotone_curve_2& c1,
+                                         const X_monotone_curve_2& c2) {
+    if (*c1.support() == *c2.support()) return c1.support()->disc();
+    const Polynomial_1 r = internal::bisector_conic::resultant_y(*c1.support(), *c2.support());
+    if (CGAL::is_zero(r))
+      throw Backend_error("bisector conic traits: curves with a common component");
+    return r;
+  }
+
+  static Comparison_result compare_beside(const X_monotone_curve_2& c1,
+                                          const X_monotone_curve_2& c2, const Point_2& p,
+                                          bool right) {
+    // As for segments, a vertical curve has the largest slope: it is above the others right
+    // of its bottom end and below them left of its top end.
+    if (c1.is_vertical() || c2.is_vertical()) {
+      if (c1.is_vertical() == c2.is_vertical()) return EQUAL;
+      return (c1.is_vertical() == right) ? LARGER : SMALLER;
+    }
+    if (c1.y().same_as(c2.y())) return EQUAL;
+    if (!Bisector_conic_filter::exact_only()) { // slopes -f_x / f_y at p
+      auto slope = [&p](const Conic_2& f) {
+        const Interval x = p.x_interval(), y = p.y_interval();
+        const Interval fx = 2 * f.interval(0) * x + f.interval(1) * y + f.interval(3);
+        const Interval fy = f.interval(1) * x + 2 * f.interval(2) * y + f.interval(4);
+        return std::make_pair(fy.inf() > 0 || fy.sup() < 0, fy.inf() > 0 || fy.sup() < 0
+                                                                ? Interval(-fx / fy)
+                                                                : Interval(0));
+      };
+      const auto s1 = slope(*c1.support()), s2 = slope(*c2.support());
+      if (s1.first && s2.first) {
+        if (s1.second.sup() < s2.second.inf()) return right ? SMALLER : LARGER;
+        if (s1.second.inf() > s2.second.sup()) return right ? LARGER : SMALLER;
+      }
+    }
+    Bisector_conic_filter::count_failure();
+    // Compare at a rational x before the next meeting point and the nearer end.
+    Algebraic_x limit = right ? (cmp(c1.right().x(), c2.right().x()) == SMALLER ? c1.right().x()
+                                                                                : c2.right().x())
+                              : (cmp(c1.left().x(), c2.left().x()) == LARGER ? c1.left().x()
+                                                                             : c2.left().x());
+    const Polynomial_1 m = meeting_polynomial(c1, c2);
+    if (!CGAL::is_zero(m))
+      for (const auto& r : internal::bisector_conic::real_roots(m)) {
+        const Comparison_result to_p = cmp(r.first, p.x());
+        if (right && to_p == LARGER && cmp(r.first, limit) == SMALLER) { limit = r.first; break; }
+        if (!right && to_p == SMALLER && cmp(r.first, limit) == LARGER) limit = r.first;
+      }
+    const Algebraic_x q(right ? internal::bisector_conic::rational_between(p.x(), limit)
+                              : internal::bisector_conic::rational_between(limit, p.x()));
+    return cmp_y(c1.y(), c2.y(), q);
+  }
+
+  // Interval bounding box of an arc: x from its ends, y from the branch over that x-range.
+  static std::array<Interval, 2> bbox(const X_monotone_curve_2& c) {
+    const Interval x(c.left().x_interval().inf(), c.right().x_interval().sup());
+    Interval y(std::min(c.left().y_interval().inf(), c.right().y_interval().inf()),
+               std::max(c.left().y_interval().sup(), c.right().y_interval().sup()));
+    if (!c.is_vertical()) {
+      const Interval b = c.y()(x);
+      y = Interval(std::min(y.inf(), b.inf()), std::max(y.sup(), b.sup()));
+    }
+    return {{x, y}};
+  }
+
+  // At a simple root x of the resultant the two curves have exactly one common point above
+  // x, a pair of their branches. If the intervals of every other pair of branches are
+  // disjoint, that pair is (y1, y2) iff their intervals overlap: equality without the
+  // exact path, which could never certify it.
+  static bool unique_pair_overlaps(const Y_formula& y1, const Y_formula& y2, const Algebraic_x& x) {
+    if (Bisector_conic_filter::exact_only()) return false;
+    auto branches = [&x](const Y_formula& y) {
+      std::vector<std::pair<int, Interval>> r;
+      for (int s : y.branch() == 0 ? std::vector<int>{0} : std::vector<int>{1, -1}) {
+        const Interval v = Y_formula(y.conic(), s)(x.interval);
+        if (!(v.inf() > -HUGE_VAL && v.sup() < HUGE_VAL)) return std::vector<std::pair<int, Interval>>();
+        r.emplace_back(s, v);
+      }
+      return r;
+    };
+    const auto b1 = branches(y1), b2 = branches(y2);
+    if (b1.empty() || b2.empty()) return false;
+    int overlapping = 0;
+    bool ours = false;
+    for (const auto& u : b1)
+      for (const auto& v : b2)
+        if (!(u.second.sup() < v.second.inf() || v.second.sup() < u.second.inf())) {
+          ++overlapping;
+          ours = u.first == y1.branch() && v.first == y2.branch();
+        }
+    return overlapping == 1 && ours;
+  }
+
+  template <class OutputIterator>
+  static OutputIterator output_point(const Point_2& p, Multiplicity m, OutputIterator oi) {
+    *oi++ = Intersection_result(Intersection_point(p, m));
+    return oi;
+  }
+
+  template <class OutputIterator>
+  static OutputIterator intersect(const X_monotone_curve_2& c1, const X_monotone_curve_2& c2,
+                                  OutputIterator oi) {
+    const Compare_xy_2 cxy;
+    if (!Bisector_conic_filter::exact_only()) {
+      const auto b1 = bbox(c1), b2 = bbox(c2);
+      for (int i : {0, 1})
+        if (b1[i].sup() < b2[i].inf() || b2[i].sup() < b1[i].inf()) return oi;
+    }
+    auto overlap = [&](const X_monotone_curve_2& base) {
+      const Point_2& lo = cxy(c1.left(), c2.left()) == LARGER ? c1.left() : c2.left();
+      const Point_2& hi = cxy(c1.right(), c2.right()) == SMALLER ? c1.right() : c2.right();
+      const Comparison_result r = cxy(lo, hi);
+      if (r == SMALLER) *oi++ = Intersection_result(base.with_ends(lo, hi));
+      else if (r == EQUAL) oi = output_point(lo, 0, oi);
+    };
+    if (c1.is_vertical() && c2.is_vertical()) {
+      if (cmp(c1.left().x(), c2.left().x()) == EQUAL) overlap(c1);
+      return oi;
+    }
+    if (c1.is_vertical() || c2.is_vertical()) {
+      const X_monotone_curve_2& v = c1.is_vertical() ? c1 : c2;
+      const X_monotone_curve_2& n = c1.is_vertical() ? c2 : c1;
+      const Algebraic_x& x = v.left().x();
+      const Comparison_result l = cmp(x, n.left().x()), r = cmp(x, n.right().x());
+      if (l == SMALLER || r == LARGER) return oi;
+      const Point_2 p = l == EQUAL ? n.left() : r == EQUAL ? n.right() : Point_2(x, n.y());
+      if (cmp_y(p.y(), v.left().y(), x) == SMALLER || cmp_y(p.y(), v.right().y(), x) == LARGER)
+        return oi;
+      return output_point(p, 0, oi);
+    }
+    if (c1.y().same_as(c2.y())) {
+      overlap(c1);
+      return oi;
+    }
+    if (*c1.support() == *c2.support()) { // two branches meet only where both end
+      for (const Point_2* p : {&c1.left(), &c1.right()})
+        if (cxy(*p, c2.left()) == EQUAL || cxy(*p, c2.right()) == EQUAL) oi = output_point(*p, 0, oi);
+      return oi;
+    }
+    const Algebraic_x& lo = cmp(c1.left().x(), c2.left().x()) == LARGER ? c1.left().x()
+                                                                        : c2.left().x();
+    const Algebraic_x& hi = cmp(c1.right().x(), c2.right().x()) == SMALLER ? c1.right().x()
+                                                                           : c2.right().x();
+    if (cmp(lo, hi) == LARGER) return oi;
+    const Conic_2 &f = *c1.support(), &g = *c2.support();
+    for (const auto& r : internal::bisector_conic::real_roots(meeting_polynomial(c1, c2))) {
+      const Algebraic_x& x = r.first;
+      if (cmp(x, lo) == SMALLER || cmp(x, hi) == LARGER) continue;
+      if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x)) &&
+          cmp_y(c1.y(), c2.y(), x) != EQUAL)
+        continue;
+      const Point_2* end = nullptr;
+      for (const Point_2* e : {&c1.left(), &c1.right(), &c2.left(), &c2.right()})
+        if (cmp(e->x(), x) == EQUAL) end = e; // on both arcs at x, so the intersection
+      // The resultant's multiplicity is the order of contact when the vertical line through
+      // the point meets no other common point (first subresultant non-zero there).
+      Multiplicity m = r.second == 1 ? 1 : 0;
+      if (r.second > 1 &&
+          (f.degree_in_y() < 2 || g.degree_in_y() < 2 ||
+           internal::bisector_conic::sign_at(Polynomial_1(f.y2()) * g.y1() -
+                                                 Polynomial_1(g.y2()) * f.y1(), x) != ZERO))
+        m = Multiplicity(r.second);
+      oi = output_point(end ? *end : Point_2(x, c1.y()), m, oi);
+    }
+    return oi;
+  }
+
+  template <class OutputIterator>
+  static OutputIterator make_x_monotone(const Curve_2& cv, OutputIterator oi) {
+    using namespace internal::bisector_conic;
+    const std::shared_ptr<const Conic_2>& f = cv.conic();
+    const Algebraic_x x0(cv.xmin()), x1(cv.xmax());
+    auto vertical_at = [&](const Algebraic_x& x, const std::shared_ptr<const Conic_2>& line) {
+      if (cmp(x, x0) == SMALLER || cmp(x, x1) == LARGER) return;
+      const Point_2 b(x, Y_formula(cv.ymin()));
+      if (cv.ymin() == cv.ymax()) *oi++ = Make_x_monotone_result(b);
+      else *oi++ = Make_x_monotone_result(X_monotone_curve_2(line, b, Point_2(x, Y_formula(cv.ymax()))));
+    };
+    std::shared_ptr<const Conic_2> g = f; // the non-vertical part
+    if (f->degree_in_y() == 0) {
+      for (const auto& r : real_roots(f->y0())) vertical_at(r.first, f);
+      return oi;
+    }
+    if (f->degree_in_y() == 1 && f->y1().degree() == 1) {
+      // (b x + e) y + y0(x): a vertical line x = -e/b is a component iff y0 vanishes there.
+      const Rational pole(-f->y1()[0], f->y1()[1]);
+      if (CGAL::is_zero(evaluate(f->y0(), pole))) {
+        const std::array<Integer, 6>& k = f->coefficients();
+        vertical_at(Algebraic_x(pole), std::make_shared<const Conic_2>(std::array<Integer, 6>{
+                                           {Integer(0), Integer(0), Integer(0), k[1], Integer(0), k[4]}}));
+        // y0 = (b x + e)(q1 x + q0): the rest is the line y + q1 x + q0 = 0
+        const Rational q1(k[0], k[1]), q0 = (Rational(k[3]) - q1 * Rational(k[4])) / Rational(k[1]);
+        Integer l(1);
+        mpz_lcm(l.mpz(), q1.denominator().mpz(), q0.denominator().mpz());
+        g = std::make_shared<const Conic_2>(std::array<Integer, 6>{
+            {Integer(0), Integer(0), Integer(0), q1.numerator() * (l / q1.denominator()), l,
+             q0.numerator() * (l / q0.denominator())}});
+      }
+    }
+    if (cv.xmin() == cv.xmax()) return oi;
+    std::vector<Algebraic_x> base = {x0, x1};
+    auto add_inside = [&](const Polynomial_1& p, std::vector<Algebraic_x>& to) {
+      if (CGAL::is_zero(p)) return;
+      for (const auto& r : real_roots(p))
+        if (cmp(r.first, x0) == LARGER && cmp(r.first, x1) == SMALLER) to.push_back(r.first);
+    };
+    const bool two = g->degree_in_y() == 2;
+    std::vector<std::pair<Algebraic_x, int>> disc_roots;
+    if (two) {
+      add_inside(g->disc(), base);
+      if (!CGAL::is_zero(g->disc())) disc_roots = real_roots(g->disc());
+    } else {
+      add_inside(g->y1(), base); // the pole
+    }
+    std::vector<Algebraic_x> crossings[2];
+    add_inside(g->at_y(cv.ymin()), crossings[0]);
+    if (cv.ymax() != cv.ymin()) add_inside(g->at_y(cv.ymax()), crossings[1]);
+    const Y_formula bottom(cv.ymin()), top(cv.ymax());
+    std::vector<int> branches;
+    if (!two) branches = {0};
+    else if (CGAL::is_zero(g->disc())) branches = {1}; // a double line: one branch
+    else branches = {1, -1};
+    // Points where both branches meet are shared by their arcs.
+    std::vector<std::pair<Algebraic_x, Point_2>> meeting;
+    auto point_at = [&](const Algebraic_x& x, const Y_formula& y) {
+      if (two && sign_at(g->disc(), x) == ZERO) {
+        for (const auto& m : meeting)
+          if (cmp(m.first, x) == EQUAL) return m.second;
+        meeting.emplace_back(x, Point_2(x, y));
+        return meeting.back().second;
+      }
+      return Point_2(x, y);
+    };
+    for (int s : branches) {
+      const Y_formula y(g, s);
+      std::vector<Algebraic_x> xs = base;
+      for (int i : {0, 1})
+        for (const Algebraic_x& x : crossings[i])
+          if (cmp_y(y, i == 0 ? bottom : top, x) == EQUAL) xs.push_back(x);
+      std::sort(xs.begin(), xs.end(),
+                [](const Algebraic_x& a, const Algebraic_x& b) { return cmp(a, b) == SMALLER; });
+      xs.erase(std::unique(xs.begin(), xs.end(),
+                           [](const Algebraic_x& a, const Algebraic_x& b) { return cmp(a, b) == EQUAL; }),
+               xs.end());
+      boost::optional<Point_2> previous; // the right end of the last arc, shared by the next
+      for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+        const Algebraic_x q(rational_between(xs[i], xs[i + 1]));
+        if (two && sign_at(g->disc(), q) != (branches.size() == 1 ? ZERO : POSITIVE)) continue;
+        if (cmp_y(y, bottom, q) == SMALLER || cmp_y(y, top, q) == LARGER) { previous = boost::none; continue; }
+        const Point_2 l = previous && cmp(previous->x(), xs[i]) == EQUAL ? *previous : point_at(xs[i], y);
+        const Point_2 r = point_at(xs[i + 1], y);
+        *oi++ = Make_x_monotone_result(X_monotone_curve_2(y, l, r));
+        previous = r;
+      }
+    }
+    // Isolated points: double roots of a discriminant negative on both sides.
+    for (const auto& r : disc_roots)
+      if (r.second == 2 && CGAL::is_negative(g->disc().lcoeff()) && cmp(r.first, x0) != SMALLER &&
+          cmp(r.first, x1) != LARGER) {
+        const Y_formula y(g, 1);
+        if (cmp_y(y, bottom, r.first) != SMALLER && cmp_y(y, top, r.first) != LARGER)
+          *oi++ = Make_x_monotone_result(Point_2(r.first, y));
+      }
+    return oi;
+  }
+};
+
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif

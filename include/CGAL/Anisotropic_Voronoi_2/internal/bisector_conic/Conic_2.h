@@ -1,0 +1,137 @@
+// A conic a x^2 + b xy + c y^2 + d x + e y + f with primitive integer coefficients, seen as a
+// polynomial in y whose coefficients are polynomials in x, and the resultant of two conics.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_CONIC_2_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_CONIC_2_H
+
+#include <CGAL/Gmpq.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Polynomial.h>
+
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+namespace bisector_conic {
+
+typedef Gmpz Integer;
+typedef Gmpq Rational;
+typedef CGAL::Polynomial<Integer> Polynomial_1; // in x
+typedef Interval_nt<> Interval;
+
+inline Interval to_ia(const Integer& z) { return Interval(CGAL::to_interval(z)); }
+inline Interval to_ia(const Rational& q) { return Interval(CGAL::to_interval(q)); }
+
+/// Interval Horner evaluation (coefficients by increasing degree).
+inline Interval evaluate(const std::vector<Interval>& p, const Interval& x) {
+  Interval r(0);
+  for (auto it = p.rbegin(); it != p.rend(); ++it) r = r * x + *it;
+  return r;
+}
+inline std::vector<Interval> to_ia(const Polynomial_1& p) {
+  std::vector<Interval> r;
+  if (CGAL::is_zero(p)) return r;
+  for (int i = 0; i <= p.degree(); ++i) r.push_back(to_ia(p[i]));
+  return r;
+}
+inline Rational evaluate(const Polynomial_1& p, const Rational& x) {
+  Rational r(0);
+  if (CGAL::is_zero(p)) return r;
+  for (int i = p.degree(); i >= 0; --i) r = r * x + Rational(p[i]);
+  return r;
+}
+
+/*!
+ * The conic as c y^2 + y1(x) y + y0(x). The coefficients are made primitive with a positive
+ * first non-zero one, so that equal curves have equal coefficients (identity of supports).
+ * The polynomials and intervals the predicates need are computed once here.
+ */
+class Conic_2 {
+public:
+  explicit Conic_2(std::array<Integer, 6> k) : k_(std::move(k)) {
+    Integer g(0);
+    for (const Integer& z : k_) mpz_gcd(g.mpz(), g.mpz(), z.mpz());
+    CGAL_precondition(g != 0);
+    int first = 0;
+    while (CGAL::is_zero(k_[first])) ++first;
+    if (CGAL::is_negative(k_[first])) g = -g;
+    for (Integer& z : k_) z /= g;
+    const Integer &a = k_[0], &b = k_[1], &c = k_[2], &d = k_[3], &e = k_[4], &f = k_[5];
+    y1_ = Polynomial_1(e, b);
+    y0_ = Polynomial_1(f, d, a);
+    disc_ = y1_ * y1_ - Polynomial_1(4 * c) * y0_;
+    for (int i = 0; i < 6; ++i) ik_[i] = to_ia(k_[i]);
+  }
+
+  const std::array<Integer, 6>& coefficients() const { return k_; }
+  const Integer& operator[](int i) const { return k_[i]; }
+  const Interval& interval(int i) const { return ik_[i]; }
+  bool operator==(const Conic_2& o) const { return k_ == o.k_; }
+  bool operator!=(const Conic_2& o) const { return !(*this == o); }
+
+  /// 2 if c != 0, 1 if the curve is a graph y = -y0/y1 (c = 0), 0 if only vertical lines.
+  int degree_in_y() const {
+    if (!CGAL::is_zero(k_[2])) return 2;
+    return CGAL::is_zero(y1_) ? 0 : 1;
+  }
+  const Integer& y2() const { return k_[2]; }
+  const Polynomial_1& y1() const { return y1_; }
+  const Polynomial_1& y0() const { return y0_; }
+  /// y1^2 - 4 c y0: the branches y = (-y1 +- sqrt(disc)) / 2c exist where it is >= 0.
+  const Polynomial_1& disc() const { return disc_; }
+
+  Interval y1(const Interval& x) const { return ik_[1] * x + ik_[4]; }
+  Interval y0(const Interval& x) const { return (ik_[0] * x + ik_[3]) * x + ik_[5]; }
+  Interval disc(const Interval& x) const {
+    const Interval t = y1(x);
+    return t * t - 4 * ik_[2] * y0(x);
+  }
+  Interval value(const Interval& x, const Interval& y) const {
+    return (ik_[2] * y + y1(x)) * y + y0(x);
+  }
+  /// The conic restricted to the horizontal line y = y0, times the square of y0's denominator.
+  Polynomial_1 at_y(const Rational& y) const {
+    const Integer n = y.numerator(), m = y.denominator();
+    return Polynomial_1(k_[2] * n * n + k_[4] * n * m + k_[5] * m * m, k_[1] * n * m + k_[3] * m * m,
+                        k_[0] * m * m);
+  }
+  /// The y-coefficients of the polynomial at a rational x: {y^0, y^1, y^2}.
+  std::array<Rational, 3> at_x(const Rational& x) const {
+    return {{evaluate(y0_, x), evaluate(y1_, x), Rational(k_[2])}};
+  }
+
+private:
+  std::array<Integer, 6> k_;
+  std::array<Interval, 6> ik_;
+  Polynomial_1 y1_, y0_, disc_;
+};
+
+/*!
+ * A polynomial in x whose real roots contain the x-coordinates of the common points of f and
+ * g (their resultant in y, written out for degrees <= 2 in y; CGAL's generic resultant is an
+ * order of magnitude slower). It is zero iff f and g have a common non-vertical component.
+ * For a curve without y (vertical lines only) the candidates are its own roots.
+ */
+inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
+  const int m = f.degree_in_y(), n = g.degree_in_y();
+  if (m == 0) return f.y0();
+  if (n == 0) return g.y0();
+  const Polynomial_1 f2(f.y2()), g2(g.y2());
+  const Polynomial_1 &f1 = f.y1(), &f0 = f.y0(), &g1 = g.y1(), &g0 = g.y0();
+  if (m == 2 && n == 2) {
+    const Polynomial_1 t = f2 * g0 - g2 * f0;
+    return t * t - (f2 * g1 - g2 * f1) * (f1 * g0 - g1 * f0);
+  }
+  if (m == 1 && n == 1) return f1 * g0 - f0 * g1;
+  if (m == 1) return g2 * f0 * f0 - g1 * f0 * f1 + g0 * f1 * f1;
+  return f2 * g0 * g0 - f1 * g0 * g1 + f0 * g1 * g1;
+}
+
+} // namespace bisector_conic
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif

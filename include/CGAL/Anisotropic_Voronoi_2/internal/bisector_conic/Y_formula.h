@@ -1,0 +1,138 @@
+// The y-coordinate of a point as a function of its x: a rational constant, or one branch of a
+// conic, y = (u(x) + s sqrt(w(x))) / v(x). Comparisons of such values at one exact x reduce to
+// signs of integer polynomials at x (squaring away the square roots), filtered by intervals.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_Y_FORMULA_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_Y_FORMULA_H
+
+#include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Algebraic_x.h>
+
+#include <memory>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+namespace bisector_conic {
+
+/*!
+ * A rational constant, or the branch of a conic: for c != 0, y = (-y1 + s sqrt(disc)) / 2c
+ * with s = +-1; for c = 0, y = -y0 / y1 (s = 0).
+ */
+class Y_formula {
+public:
+  Y_formula() : value_(0) {}
+  explicit Y_formula(const Rational& y) : value_(y) {}
+  Y_formula(std::shared_ptr<const Conic_2> conic, int branch)
+    : conic_(std::move(conic)), branch_(branch) {
+    CGAL_precondition(conic_->degree_in_y() == 2 ? (branch_ == 1 || branch_ == -1)
+                                                 : conic_->degree_in_y() == 1 && branch_ == 0);
+  }
+
+  bool is_constant() const { return !conic_; }
+  const Rational& constant() const { return value_; }
+  const std::shared_ptr<const Conic_2>& conic() const { return conic_; }
+  int branch() const { return branch_; }
+
+  /// The same function of x (so equal values at every x where both are defined).
+  bool same_as(const Y_formula& o) const {
+    if (is_constant() || o.is_constant()) return is_constant() && o.is_constant() && value_ == o.value_;
+    return branch_ == o.branch_ && (conic_ == o.conic_ || *conic_ == *o.conic_);
+  }
+
+  /// An enclosure of y over the x-interval (unbounded where the branch has a pole there).
+  Interval operator()(const Interval& x) const {
+    if (!conic_) return to_ia(value_);
+    if (branch_ == 0) return -conic_->y0(x) / conic_->y1(x);
+    const Interval d = conic_->disc(x);
+    const Interval r = d.sup() <= 0 ? Interval(0) : CGAL::sqrt(d); // sqrt clamps at 0 below
+    return (-conic_->y1(x) + branch_ * r) / (2 * conic_->interval(2));
+  }
+
+  /// y = (u + s sqrt(w)) / v.
+  void polynomials(Polynomial_1& u, Polynomial_1& v, Polynomial_1& w, int& s) const {
+    if (!conic_) {
+      u = Polynomial_1(value_.numerator());
+      v = Polynomial_1(value_.denominator());
+      w = Polynomial_1(0);
+      s = 0;
+    } else if (branch_ == 0) {
+      u = -conic_->y0();
+      v = conic_->y1();
+      w = Polynomial_1(0);
+      s = 0;
+    } else {
+      u = -conic_->y1();
+      v = Polynomial_1(2 * conic_->y2());
+      w = conic_->disc();
+      s = branch_;
+    }
+  }
+
+private:
+  std::shared_ptr<const Conic_2> conic_;
+  int branch_ = 0;
+  Rational value_;
+};
+
+/// Exact sign of a + b sqrt(w) at x, where w(x) >= 0.
+inline Sign sign_sqrt(const Polynomial_1& a, const Polynomial_1& b, const Polynomial_1& w,
+                      const Algebraic_x& x) {
+  const Sign sa = sign_at(a, x);
+  Sign sb = sign_at(b, x);
+  if (sb != ZERO && sign_at(w, x) == ZERO) sb = ZERO;
+  if (sb == ZERO) return sa;
+  if (sa == ZERO || sa == sb) return sb;
+  return sa * sign_at(a * a - b * b * w, x);
+}
+
+/// Exact sign of y1(x) - y2(x); both must be defined at x. Interval first.
+inline Comparison_result compare_y(const Y_formula& y1, const Y_formula& y2, const Algebraic_x& x) {
+  if (y1.same_as(y2)) return EQUAL;
+  if (y1.is_constant() && y2.is_constant()) return CGAL::compare(y1.constant(), y2.constant());
+  if (!Bisector_conic_filter::exact_only()) {
+    const Interval i1 = y1(x.interval), i2 = y2(x.interval);
+    if (i1.sup() < i2.inf()) return SMALLER;
+    if (i1.inf() > i2.sup()) return LARGER;
+  }
+  Bisector_conic_filter::count_failure();
+  Polynomial_1 u1, v1, w1, u2, v2, w2;
+  int s1, s2;
+  y1.polynomials(u1, v1, w1, s1);
+  y2.polynomials(u2, v2, w2, s2);
+  // (y1 - y2) v1 v2 = P + Q sqrt(w1) + R sqrt(w2)
+  const Polynomial_1 p = u1 * v2 - u2 * v1, q = Polynomial_1(Integer(s1)) * v2,
+                     r = Polynomial_1(Integer(-s2)) * v1;
+  const Sign sx = sign_sqrt(p, q, w1, x);
+  const Sign sy = sign_at(w2, x) == ZERO ? ZERO : sign_at(r, x);
+  Sign sum;
+  if (sy == ZERO) sum = sx;
+  else if (sx == ZERO || sx == sy) sum = sy;
+  else sum = sx * sign_sqrt(p * p + q * q * w1 - r * r * w2, Polynomial_1(2) * p * q, w1, x);
+  return Comparison_result(sum * sign_at(v1, x) * sign_at(v2, x));
+}
+
+/// Exact sign of the conic f at (x, y(x)). Interval first (iy encloses y(x)).
+inline Sign sign_of_conic_at(const Conic_2& f, const Algebraic_x& x, const Y_formula& y,
+                             const Interval& iy) {
+  if (!Bisector_conic_filter::exact_only()) {
+    const Interval v = f.value(x.interval, iy);
+    if (v.inf() > 0) return POSITIVE;
+    if (v.sup() < 0) return NEGATIVE;
+  }
+  Bisector_conic_filter::count_failure();
+  Polynomial_1 u, v, w;
+  int s;
+  y.polynomials(u, v, w, s);
+  // v^2 f(x, y) = [c (u^2 + s^2 w) + y1 u v + y0 v^2] + s sqrt(w) [2 c u + y1 v]
+  const Polynomial_1 c(f.y2());
+  const Polynomial_1 a = c * (u * u + Polynomial_1(Integer(s * s)) * w) + f.y1() * u * v +
+                         f.y0() * v * v;
+  const Polynomial_1 b = Polynomial_1(Integer(s)) * (Polynomial_1(2) * c * u + f.y1() * v);
+  return sign_sqrt(a, b, w, x);
+}
+
+} // namespace bisector_conic
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif

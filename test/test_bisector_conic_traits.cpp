@@ -1,0 +1,492 @@
+// Bisector_conic_traits_2 against values worked out by hand, against exact rational brute
+// force, and, for whole arrangements and diagrams, against Arr_algebraic_segment_traits_2.
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_traits_2.h>
+#include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Arrangement_2.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "brute_force.h"
+
+namespace {
+
+namespace AV = CGAL::Anisotropic_Voronoi_2;
+typedef AV::Bisector_conic_traits_2 Traits;
+typedef Traits::Point_2 Point;
+typedef Traits::X_monotone_curve_2 Arc;
+typedef Traits::Curve_2 Curve;
+typedef Traits::Conic_2 Conic;
+typedef Traits::Rational Q;
+typedef Traits::Integer Z;
+typedef std::pair<Point, Traits::Multiplicity> Crossing;
+
+const Traits traits{};
+
+std::shared_ptr<const Conic> conic(int a, int b, int c, int d, int e, int f) {
+  return std::make_shared<const Conic>(std::array<Z, 6>{{Z(a), Z(b), Z(c), Z(d), Z(e), Z(f)}});
+}
+
+Curve in_box(const std::shared_ptr<const Conic>& c, const Q& x0, const Q& y0, const Q& x1,
+             const Q& y1) {
+  return Curve(c, x0, y0, x1, y1);
+}
+
+std::vector<Arc> arcs_of(const Curve& c, std::vector<Point>* points = nullptr) {
+  std::vector<boost::variant<Point, Arc>> parts;
+  traits.make_x_monotone_2_object()(c, std::back_inserter(parts));
+  std::vector<Arc> r;
+  for (const auto& p : parts) {
+    if (const Arc* a = boost::get<Arc>(&p)) r.push_back(*a);
+    else if (points) points->push_back(boost::get<Point>(p));
+  }
+  return r;
+}
+
+Arc segment(const Q& px, const Q& py, const Q& qx, const Q& qy) {
+  const std::vector<Arc> a = arcs_of(Curve::segment(px, py, qx, qy));
+  EXPECT_EQ(a.size(), 1u);
+  return a.front();
+}
+
+std::vector<boost::variant<Crossing, Arc>> intersections(const Arc& a, const Arc& b) {
+  std::vector<boost::variant<Crossing, Arc>> r;
+  traits.intersect_2_object()(a, b, std::back_inserter(r));
+  return r;
+}
+
+Point rational(const Q& x, const Q& y) { return Point(x, y); }
+
+TEST(BisectorConicTraits, CompareRationalPoints) {
+  const auto cx = traits.compare_x_2_object();
+  const auto cxy = traits.compare_xy_2_object();
+  EXPECT_EQ(cx(rational(1, 5), rational(2, -1)), CGAL::SMALLER);
+  EXPECT_EQ(cxy(rational(1, 5), rational(1, 2)), CGAL::LARGER);
+  EXPECT_EQ(cxy(rational(Q(1, 3), 0), rational(Q(2, 6), 0)), CGAL::EQUAL);
+}
+
+const Point& pt(const Crossing& c) { return c.first; }
+const Crossing& crossing(const boost::variant<Crossing, Arc>& v) { return boost::get<Crossing>(v); }
+bool eq(const Point& p, const Point& q) { return traits.equal_2_object()(p, q); }
+CGAL::Comparison_result cmp_x(const Point& p, const Q& x) {
+  return traits.compare_x_2_object()(p, rational(x, 0));
+}
+
+// x^2 + y^2 = 1 in a box: the two branches, cut by the box sides.
+TEST(BisectorConicTraits, MakeXMonotoneCircle) {
+  const auto circle = conic(1, 0, 1, 0, 0, -1);
+  std::vector<Arc> a = arcs_of(in_box(circle, -2, -2, 2, 2));
+  ASSERT_EQ(a.size(), 2u);
+  for (const Arc& x : a) {
+    EXPECT_FALSE(traits.is_vertical_2_object()(x));
+    EXPECT_TRUE(eq(traits.construct_min_vertex_2_object()(x), rational(-1, 0)));
+    EXPECT_TRUE(eq(traits.construct_max_vertex_2_object()(x), rational(1, 0)));
+  }
+  const auto cy = traits.compare_y_at_x_2_object();
+  const Arc& upper = cy(rational(0, 0), a[0]) == CGAL::SMALLER ? a[0] : a[1];
+  const Arc& lower = &upper == &a[0] ? a[1] : a[0];
+  EXPECT_EQ(cy(rational(0, 1), upper), CGAL::EQUAL);
+  EXPECT_EQ(cy(rational(0, -1), lower), CGAL::EQUAL);
+  EXPECT_EQ(cy(rational(0, Q(1, 2)), upper), CGAL::SMALLER);
+  EXPECT_EQ(cy(rational(Q(3, 5), Q(4, 5)), upper), CGAL::EQUAL); // 3-4-5
+  EXPECT_EQ(cy(rational(Q(3, 5), Q(-4, 5)), upper), CGAL::SMALLER);
+  EXPECT_EQ(cy(rational(Q(3, 5), Q(-4, 5)), lower), CGAL::EQUAL);
+  EXPECT_EQ(cy(rational(1, 0), lower), CGAL::EQUAL);
+
+  a = arcs_of(in_box(circle, 0, 0, 2, 2)); // a quarter
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_TRUE(eq(a[0].left(), rational(0, 1)));
+  EXPECT_TRUE(eq(a[0].right(), rational(1, 0)));
+
+  a = arcs_of(in_box(circle, -2, Q(1, 2), 2, 2)); // cut at x = +-sqrt(3)/2
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(cmp_x(a[0].right(), Q(8660, 10000)), CGAL::LARGER);
+  EXPECT_EQ(cmp_x(a[0].right(), Q(8661, 10000)), CGAL::SMALLER);
+  EXPECT_EQ(cmp_x(a[0].left(), Q(-8661, 10000)), CGAL::LARGER);
+  EXPECT_EQ(cy(a[0].left(), segment(-2, Q(1, 2), 2, Q(1, 2))), CGAL::EQUAL);
+
+  EXPECT_TRUE(arcs_of(in_box(circle, 2, 2, 3, 3)).empty());
+  EXPECT_EQ(arcs_of(in_box(circle, Q(-1, 2), -2, Q(1, 2), 2)).size(), 2u);
+}
+
+TEST(BisectorConicTraits, MakeXMonotoneHyperbolaAndDegenerateConics) {
+  // xy = 1: a graph with a pole at x = 0
+  std::vector<Arc> a = arcs_of(in_box(conic(0, 1, 0, 0, 0, -1), -2, -2, 2, 2));
+  ASSERT_EQ(a.size(), 2u);
+  std::sort(a.begin(), a.end(), [](const Arc& u, const Arc& v) {
+    return traits.compare_xy_2_object()(u.left(), v.left()) == CGAL::SMALLER;
+  });
+  EXPECT_TRUE(eq(a[0].left(), rational(-2, Q(-1, 2))));
+  EXPECT_TRUE(eq(a[0].right(), rational(Q(-1, 2), -2)));
+  EXPECT_TRUE(eq(a[1].left(), rational(Q(1, 2), 2)));
+  EXPECT_TRUE(eq(a[1].right(), rational(2, Q(1, 2))));
+  // x^2 - 2 y^2: two lines through the origin, four arcs meeting there
+  a = arcs_of(in_box(conic(1, 0, -2, 0, 0, 0), -1, -1, 1, 1));
+  ASSERT_EQ(a.size(), 4u);
+  int at_origin = 0;
+  for (const Arc& x : a)
+    at_origin += eq(x.left(), rational(0, 0)) + eq(x.right(), rational(0, 0));
+  EXPECT_EQ(at_origin, 4);
+  // x^2 + y^2 = 0: one isolated point
+  std::vector<Point> points;
+  EXPECT_TRUE(arcs_of(in_box(conic(1, 0, 1, 0, 0, 0), -1, -1, 1, 1), &points).empty());
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_TRUE(eq(points[0], rational(0, 0)));
+  // x (y + 1): the vertical line x = 0 and the line y = -1
+  a = arcs_of(in_box(conic(0, 1, 0, 1, 0, 0), -2, -2, 2, 2));
+  ASSERT_EQ(a.size(), 2u);
+  const Arc& v = a[0].is_vertical() ? a[0] : a[1];
+  const Arc& h = a[0].is_vertical() ? a[1] : a[0];
+  EXPECT_TRUE(v.is_vertical() && !h.is_vertical());
+  EXPECT_TRUE(eq(v.left(), rational(0, -2)) && eq(v.right(), rational(0, 2)));
+  EXPECT_TRUE(eq(h.left(), rational(-2, -1)) && eq(h.right(), rational(2, -1)));
+  EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(0, 1), v), CGAL::EQUAL);
+  EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(0, 3), v), CGAL::LARGER);
+}
+
+Arc upper_circle() {
+  for (const Arc& a : arcs_of(in_box(conic(1, 0, 1, 0, 0, -1), -2, -2, 2, 2)))
+    if (traits.compare_y_at_x_2_object()(rational(0, 0), a) == CGAL::SMALLER) return a;
+  ADD_FAILURE();
+  return Arc();
+}
+
+TEST(BisectorConicTraits, IntersectCrossingAndTangency) {
+  const Arc up = upper_circle();
+  // y = x meets the upper half circle at (sqrt(2)/2, sqrt(2)/2), crossing
+  const Arc diag = segment(-2, -2, 2, 2);
+  auto xs = intersections(up, diag);
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_EQ(crossing(xs[0]).second, 1u);
+  EXPECT_EQ(cmp_x(pt(crossing(xs[0])), Q(7071, 10000)), CGAL::LARGER);
+  EXPECT_EQ(cmp_x(pt(crossing(xs[0])), Q(7072, 10000)), CGAL::SMALLER);
+  EXPECT_EQ(traits.compare_y_at_x_2_object()(pt(crossing(xs[0])), diag), CGAL::EQUAL);
+  EXPECT_EQ(traits.compare_y_at_x_right_2_object()(up, diag, pt(crossing(xs[0]))), CGAL::SMALLER);
+  EXPECT_EQ(traits.compare_y_at_x_left_2_object()(up, diag, pt(crossing(xs[0]))), CGAL::LARGER);
+  // y = 1 touches it at (0, 1): multiplicity 2, below on both sides
+  const Arc top = segment(-2, 1, 2, 1);
+  xs = intersections(up, top);
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_TRUE(eq(pt(crossing(xs[0])), rational(0, 1)));
+  EXPECT_EQ(crossing(xs[0]).second, 2u);
+  AV::Bisector_conic_filter::reset_failures();
+  EXPECT_EQ(traits.compare_y_at_x_right_2_object()(up, top, rational(0, 1)), CGAL::SMALLER);
+  EXPECT_EQ(traits.compare_y_at_x_left_2_object()(up, top, rational(0, 1)), CGAL::SMALLER);
+  EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u); // equal slopes: decided exactly
+  EXPECT_TRUE(intersections(up, segment(-2, 2, 2, 2)).empty());
+  // (x-1)^2 + y^2 = 1: both meeting points at x = 1/2, on different branches
+  const std::vector<Arc> c2 = arcs_of(in_box(conic(1, 0, 1, -2, 0, 0), -2, -2, 2, 2));
+  ASSERT_EQ(c2.size(), 2u);
+  int found = 0;
+  for (const Arc& b : c2) {
+    xs = intersections(up, b);
+    for (const auto& x : xs) {
+      const Point& p = pt(crossing(x));
+      if (eq(p, rational(0, 0)) || eq(p, rational(2, 0))) continue; // shared or far ends
+      ++found;
+      EXPECT_EQ(cmp_x(p, Q(1, 2)), CGAL::EQUAL);
+      EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(Q(1, 2), Q(866, 1000)), b),
+                CGAL::SMALLER);
+    }
+  }
+  EXPECT_EQ(found, 1);
+}
+
+TEST(BisectorConicTraits, VerticalSegments) {
+  const Arc up = upper_circle();
+  const Arc v = segment(Q(1, 2), -2, Q(1, 2), 2);
+  EXPECT_TRUE(traits.is_vertical_2_object()(v));
+  auto xs = intersections(v, up);
+  ASSERT_EQ(xs.size(), 1u);
+  const Point p = pt(crossing(xs[0]));
+  EXPECT_EQ(cmp_x(p, Q(1, 2)), CGAL::EQUAL);
+  EXPECT_EQ(traits.compare_xy_2_object()(p, rational(Q(1, 2), Q(8660, 10000))), CGAL::LARGER);
+  EXPECT_EQ(traits.compare_xy_2_object()(p, rational(Q(1, 2), Q(8661, 10000))), CGAL::SMALLER);
+  EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(Q(1, 2), 0), v), CGAL::EQUAL);
+  EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(Q(1, 2), 3), v), CGAL::LARGER);
+  // overlapping vertical segments
+  xs = intersections(v, segment(Q(1, 2), 1, Q(1, 2), 5));
+  ASSERT_EQ(xs.size(), 1u);
+  const Arc& o = boost::get<Arc>(xs[0]);
+  EXPECT_TRUE(eq(o.left(), rational(Q(1, 2), 1)) && eq(o.right(), rational(Q(1, 2), 2)));
+}
+
+TEST(BisectorConicTraits, SplitMergeAndOverlap) {
+  const Arc up = upper_circle();
+  Arc l, r, m;
+  traits.split_2_object()(up, rational(0, 1), l, r);
+  EXPECT_TRUE(eq(l.right(), rational(0, 1)) && eq(r.left(), rational(0, 1)));
+  EXPECT_TRUE(traits.are_mergeable_2_object()(l, r));
+  EXPECT_TRUE(traits.are_mergeable_2_object()(r, l));
+  traits.merge_2_object()(r, l, m);
+  EXPECT_TRUE(traits.equal_2_object()(m, up));
+  EXPECT_FALSE(traits.equal_2_object()(l, up));
+  // two branches meeting at a vertical tangent are never merged
+  std::vector<Arc> both = arcs_of(in_box(conic(1, 0, 1, 0, 0, -1), -2, -2, 2, 2));
+  EXPECT_FALSE(traits.are_mergeable_2_object()(both[0], both[1]));
+  // overlap of two pieces of one branch
+  auto xs = intersections(up, l);
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_TRUE(traits.equal_2_object()(boost::get<Arc>(xs[0]), l));
+  // pieces sharing only an end meet there
+  xs = intersections(l, r);
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_TRUE(eq(pt(crossing(xs[0])), rational(0, 1)));
+}
+
+// Compare_y_at_x_2 at rational points against exact rational arithmetic: the sign of
+// y - (-y1 + s sqrt(D)) / 2c is that of (t - s sqrt(D)) / 2c with t = 2 c y + y1.
+int brute_force_side(const std::array<int, 6>& k, int s, const Q& x, const Q& y) {
+  const Q y1 = k[1] * x + k[4], y0 = (k[0] * x + k[3]) * x + k[5], D = y1 * y1 - 4 * k[2] * y0;
+  const Q t = 2 * k[2] * y + y1;
+  int r; // sign of t - s sqrt(D)
+  if (s > 0) r = t < 0 ? -1 : CGAL::sign(t * t - D);
+  else r = t > 0 ? 1 : -CGAL::sign(t * t - D);
+  return r * (k[2] > 0 ? 1 : -1);
+}
+
+TEST(BisectorConicTraits, CompareYAtXMatchesRationalBruteForce) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coef(-6, 6);
+  int checked = 0;
+  for (int round = 0; round < 200; ++round) {
+    std::array<int, 6> k;
+    for (int& v : k) v = coef(rng);
+    if (k[2] == 0) continue;
+    const auto c = conic(k[0], k[1], k[2], k[3], k[4], k[5]);
+    for (const Arc& a : arcs_of(in_box(c, -3, -3, 3, 3))) {
+      // normalisation may negate the coefficients, and so the branch
+      const int s = a.y().branch() * (CGAL::sign(c->y2()) == CGAL::sign(k[2]) ? 1 : -1);
+      for (int i = 0; i <= 8; ++i) {
+        const Q x = a.left().x_interval().inf() +
+                    (a.right().x_interval().sup() - a.left().x_interval().inf()) * i / 8;
+        const Point p0(x, 0);
+        if (traits.compare_x_2_object()(p0, a.left()) != CGAL::LARGER ||
+            traits.compare_x_2_object()(p0, a.right()) != CGAL::SMALLER)
+          continue;
+        for (int j = -12; j <= 12; ++j) {
+          const Q y(j, 4);
+          const int expected = brute_force_side(k, s, x, y);
+          ASSERT_EQ(int(traits.compare_y_at_x_2_object()(Point(x, y), a)), expected)
+              << round << " " << x << " " << y;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(BisectorConicTraits, ExactOnlyModeGivesTheSameAnswers) {
+  AV::Bisector_conic_filter::set_exact_only(true);
+  AV::Bisector_conic_filter::reset_failures();
+  const Arc up = upper_circle();
+  const auto xs = intersections(up, segment(-2, -2, 2, 2));
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_EQ(cmp_x(pt(crossing(xs[0])), Q(7071, 10000)), CGAL::LARGER);
+  EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(0, Q(1, 2)), up), CGAL::SMALLER);
+  EXPECT_EQ(traits.compare_y_at_x_right_2_object()(up, segment(-2, 1, 2, 1), rational(0, 1)),
+            CGAL::SMALLER);
+  EXPECT_GT(AV::Bisector_conic_filter::failures(), 5u);
+  AV::Bisector_conic_filter::set_exact_only(false);
+}
+
+// ---- whole arrangements and diagrams against the algebraic backend ----
+
+typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
+typedef K::FT FT;
+typedef K::Point_2 KPoint;
+typedef CGAL::Anisotropic_voronoi_diagram_2<K> Algebraic_diagram;
+typedef CGAL::Anisotropic_voronoi_diagram_2<K, AV::Bisector_conic_backend<K>> Conic_diagram;
+typedef Algebraic_diagram::Site_2 Site;
+typedef Algebraic_diagram::Metric_2 Metric;
+
+double r10(double v) { return std::round(v * 1024) / 1024; }
+
+Metric metric(double l1, double l2, double t) {
+  const double c = std::cos(t), s = std::sin(t);
+  return Metric::from_doubles(r10(c * c * l1 + s * s * l2), r10(c * s * (l1 - l2)),
+                              r10(s * s * l1 + c * c * l2));
+}
+
+// The generators of test_diagram.cpp.
+std::vector<Site> random_sites(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<Site> s;
+  for (int i = 0; i < n; ++i) {
+    const double l2 = 1 + 9 * U(rng), l1 = l2 * (1 + 99 * U(rng));
+    s.emplace_back(KPoint(r10(U(rng)), r10(U(rng))), metric(l1, l2, M_PI * U(rng)));
+  }
+  return s;
+}
+
+std::vector<Site> grid_sites(unsigned seed, int k) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-0.3, 0.3);
+  std::vector<Site> s;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      const double x = (i + 0.5 + U(rng)) / k, y = (j + 0.5 + U(rng)) / k;
+      const double h1 = 1.5 * (1 + x / 2) / k, h2 = h1 / 3;
+      s.emplace_back(KPoint(r10(x), r10(y)), metric(1 / (h1 * h1), 1 / (h2 * h2), M_PI / 2 * x));
+    }
+  return s;
+}
+
+template <class Backend>
+std::array<std::size_t, 3> local_arrangement(const std::vector<Site>& s, const K::Iso_rectangle_2& box) {
+  typedef typename Backend::Arr_traits Tr;
+  const Backend backend;
+  CGAL::Arrangement_2<Tr> arr(&backend.arr_traits());
+  std::vector<typename Backend::X_monotone_curve_2> curves;
+  std::vector<typename Backend::Point_2> points;
+  for (const auto& side : backend.box_sides(box)) curves.push_back(side.first);
+  const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      std::vector<typename Backend::Curve_or_point> parts;
+      backend.clip_to_box(bis(s[i], s[j]), box, std::back_inserter(parts));
+      for (const auto& p : parts) {
+        if (const auto* c = boost::get<typename Backend::X_monotone_curve_2>(&p)) curves.push_back(*c);
+        else points.push_back(boost::get<typename Backend::Point_2>(p));
+      }
+    }
+  CGAL::insert(arr, curves.begin(), curves.end());
+  for (const auto& p : points) CGAL::insert_point(arr, p);
+  EXPECT_TRUE(arr.is_valid());
+  return {{arr.number_of_vertices(), arr.number_of_edges(), arr.number_of_faces()}};
+}
+
+TEST(BisectorConicArrangement, AllBisectorsOfFewSitesMatchAlgebraicTraits) {
+  const K::Iso_rectangle_2 box(KPoint(0, 0), KPoint(1, 1));
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const std::vector<Site> s = random_sites(seed, 4);
+    const auto a = local_arrangement<AV::Algebraic_segment_backend<K>>(s, box);
+    const auto b = local_arrangement<AV::Bisector_conic_backend<K>>(s, box);
+    EXPECT_EQ(a, b) << "seed " << seed;
+    EXPECT_GT(a[0], 4u);
+  }
+  const std::vector<Site> g = grid_sites(4, 3);
+  EXPECT_EQ(local_arrangement<AV::Algebraic_segment_backend<K>>(g, box),
+            local_arrangement<AV::Bisector_conic_backend<K>>(g, box));
+}
+
+template <class D>
+std::array<std::size_t, 3> vef(const D& d) {
+  return {{d.arrangement().number_of_vertices(), d.arrangement().number_of_edges(),
+           d.arrangement().number_of_faces()}};
+}
+
+// Same V/E/F, same owners at exact sample points (on a 2^-10 grid, so some land on arcs),
+// which are also the brute-force owners.
+void expect_same_diagram(const std::vector<Site>& s, const boost::optional<K::Iso_rectangle_2>& box,
+                         int samples = 300) {
+  const Algebraic_diagram a(s.begin(), s.end(), box);
+  const Conic_diagram b(s.begin(), s.end(), box);
+  EXPECT_EQ(vef(a), vef(b));
+  EXPECT_EQ(a.voronoi_vertices().size(), b.voronoi_vertices().size());
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> U(0, 1024);
+  const K::Iso_rectangle_2& bb = a.box();
+  for (int i = 0; i < samples; ++i) {
+    const KPoint p(bb.xmin() + FT(U(rng), 1024) * (bb.xmax() - bb.xmin()),
+                   bb.ymin() + FT(U(rng), 1024) * (bb.ymax() - bb.ymin()));
+    const std::vector<std::size_t> o = b.locate(p);
+    ASSERT_EQ(o, a.locate(p)) << p;
+    ASSERT_EQ(o, brute_force_owners(s, p)) << p;
+  }
+}
+
+TEST(BisectorConicDiagram, RandomMetrics) {
+  for (unsigned seed : {1u, 2u}) expect_same_diagram(random_sites(seed, 16), boost::none);
+}
+
+TEST(BisectorConicDiagram, SmoothGridMetric) {
+  expect_same_diagram(grid_sites(4, 6), K::Iso_rectangle_2(KPoint(0, 0), KPoint(1, 1)));
+}
+
+TEST(BisectorConicDiagram, MultiplicativelyWeighted) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<Site> s;
+  for (int i = 0; i < 12; ++i) {
+    const FT c(r10(1 + 15 * U(rng)));
+    s.emplace_back(KPoint(r10(U(rng)), r10(U(rng))), Metric(c, FT(0), c));
+  }
+  expect_same_diagram(s, boost::none);
+}
+
+TEST(BisectorConicDiagram, IdentityAndConstantMetricsGiveLineBisectors) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<Site> id, aff;
+  for (int i = 0; i < 20; ++i) {
+    const KPoint p(r10(U(rng)), r10(U(rng)));
+    id.emplace_back(p, Metric());
+    aff.emplace_back(p, Metric(FT(4), FT(2), FT(2)));
+  }
+  expect_same_diagram(id, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(2, 2)));
+  expect_same_diagram(aff, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(2, 2)));
+}
+
+TEST(BisectorConicDiagram, DegenerateConfigurations) {
+  // a circumcentre, four cocircular sites (a vertex of degree four), collinear sites
+  // (parallel arcs), sites on the box boundary
+  expect_same_diagram({Site(KPoint(0, 0), Metric()), Site(KPoint(2, 0), Metric()),
+                       Site(KPoint(0, 2), Metric())},
+                      K::Iso_rectangle_2(KPoint(-3, -3), KPoint(5, 5)));
+  const std::vector<Site> square = {Site(KPoint(0, 0), Metric()), Site(KPoint(2, 0), Metric()),
+                                    Site(KPoint(2, 2), Metric()), Site(KPoint(0, 2), Metric())};
+  expect_same_diagram(square, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(3, 3)));
+  const Conic_diagram d(square.begin(), square.end(), K::Iso_rectangle_2(KPoint(-1, -1), KPoint(3, 3)));
+  ASSERT_EQ(d.voronoi_vertices().size(), 1u);
+  EXPECT_EQ(d.locate(KPoint(1, 1)), (std::vector<std::size_t>{0, 1, 2, 3}));
+  std::vector<Site> line;
+  for (int i = 0; i < 5; ++i) line.emplace_back(KPoint(i, 0), Metric());
+  expect_same_diagram(line, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(5, 1)));
+  expect_same_diagram({Site(KPoint(0, 0), Metric(FT(1), FT(0), FT(9))),
+                       Site(KPoint(1, FT(1, 2)), Metric()),
+                       Site(KPoint(FT(1, 2), 1), Metric(FT(4), FT(1), FT(1)))},
+                      K::Iso_rectangle_2(KPoint(0, 0), KPoint(1, 1)));
+}
+
+TEST(BisectorConicDiagram, ExactOnlyModeGivesTheSameDiagram) {
+  const std::vector<Site> s = random_sites(1, 10);
+  const Conic_diagram filtered(s.begin(), s.end());
+  AV::Bisector_conic_filter::set_exact_only(true);
+  AV::Bisector_conic_filter::reset_failures();
+  const Conic_diagram exact(s.begin(), s.end());
+  AV::Bisector_conic_filter::set_exact_only(false);
+  EXPECT_GT(AV::Bisector_conic_filter::failures(), 1000u);
+  EXPECT_EQ(vef(filtered), vef(exact));
+  const Algebraic_diagram reference(s.begin(), s.end());
+  EXPECT_EQ(vef(filtered), vef(reference));
+  for (int i = 0; i <= 16; ++i) {
+    const KPoint p(FT(i, 16), FT(16 - i, 16));
+    EXPECT_EQ(filtered.locate(p), exact.locate(p));
+  }
+}
+
+// Three sites around a point that is almost (2^-40 away from) a vertex of degree four, and
+// the exactly degenerate configuration: the filter must fail and the answer stay exact.
+TEST(BisectorConicDiagram, NearDegenerateInputsFallBackToExact) {
+  const FT eps = FT(1) / FT(1099511627776.0); // 2^-40
+  for (const FT& e : {FT(0), eps, -eps}) {
+    const std::vector<Site> s = {Site(KPoint(0, 0), Metric()), Site(KPoint(2, 0), Metric()),
+                                 Site(KPoint(2, 2 + e), Metric()),
+                                 Site(KPoint(0, 2), Metric(FT(1) + e, FT(0), FT(1)))};
+    AV::Bisector_conic_filter::reset_failures();
+    expect_same_diagram(s, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(3, 3)), 100);
+    EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u) << e;
+    const Conic_diagram d(s.begin(), s.end(), K::Iso_rectangle_2(KPoint(-1, -1), KPoint(3, 3)));
+    EXPECT_EQ(d.voronoi_vertices().size(), e == 0 ? 1u : 2u) << e;
+  }
+}
+
+}  // namespace
