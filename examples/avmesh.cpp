@@ -4,6 +4,7 @@
 // 1 bad input (file contents, missing file, metric), 2 bad usage.
 #include <CGAL/Anisotropic_mesher_2.h>
 #include <CGAL/Anisotropic_metric_field_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_poly.h>
 #include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/write_mesh.h>
@@ -23,15 +24,14 @@ namespace {
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
 namespace AV = CGAL::Anisotropic_Voronoi_2;
 typedef CGAL::Any_metric_field_2<K> Field;
-typedef CGAL::Anisotropic_refinement_traits_2<Field> Traits;
 typedef CGAL::Anisotropic_mesh_criteria_2<K> Criteria;
-typedef CGAL::Anisotropic_mesher_2<Traits, Criteria> Mesher;
 typedef std::chrono::steady_clock Clock;
 
 const char* const usage =
     "usage: avmesh INPUT.poly [--metric SPEC] [--min-angle DEG] [--max-radius R]\n"
     "              [--max-sites N] [--output BASENAME] [--format node,vtu,msh,svg]\n"
-    "              [--svg-diagram] [--convex-hull] [--no-normalize] [--quiet|--verbose]\n"
+    "              [--svg-diagram] [--convex-hull] [--no-normalize] [--backend algebraic|bisector]\n"
+    "              [--quiet|--verbose]\n"
     "--min-angle: no angle below DEG degrees as measured by M at the vertices and centroid of\n"
     "             each triangle (default 20, at most 20.7); --max-radius: circumradius in M at\n"
     "             most R there (1/sqrt(3) ~ 0.58 gives unit edges). --max-sites: stop there and\n"
@@ -39,6 +39,8 @@ const char* const usage =
     "--svg-diagram: draw the anisotropic Voronoi diagram under the mesh (like Figure 1).\n"
     "--convex-hull: mesh the convex hull of the input (triangle -c). --no-normalize: define the\n"
     "             diagram by M itself instead of (det M)^(-1/2) M (Section 9's variant).\n"
+    "--backend: the arrangement traits of the diagram: CGAL's algebraic segment traits (default)\n"
+    "             or this package's filtered conic traits (faster; see the manual).\n"
     "--metric SPEC (default identity):\n";
 
 struct Usage_error : std::runtime_error {
@@ -46,7 +48,7 @@ struct Usage_error : std::runtime_error {
 };
 
 struct Options {
-  std::string input, metric = "identity", output, formats = "node,svg";
+  std::string input, metric = "identity", output, formats = "node,svg", backend = "algebraic";
   double min_angle = 20, max_radius = 0;
   std::size_t max_sites = 0;
   bool convex_hull = false, normalize = true, svg_diagram = false, quiet = false, verbose = false,
@@ -83,6 +85,11 @@ Options parse_options(int argc, char** argv) {
         throw Usage_error("--max-sites: needs a positive whole number");
       o.max_sites = static_cast<std::size_t>(n);
     } else if (a == "--output") o.output = value(i);
+    else if (a == "--backend") {
+      o.backend = value(i);
+      if (o.backend != "algebraic" && o.backend != "bisector")
+        throw Usage_error("unknown backend '" + o.backend + "' (available: algebraic, bisector)");
+    }
     else if (a == "--format") o.formats = value(i);
     else if (a == "--svg-diagram") o.svg_diagram = true;
     else if (a == "--convex-hull") o.convex_hull = true;
@@ -117,6 +124,7 @@ bool wants(const Options& o, const std::string& format) {
 struct Progress {
   bool on;
   Clock::time_point start = Clock::now(), last = start;
+  template <class Mesher>
   void after_step(const Mesher& m) {
     if (!on || Clock::now() - last < std::chrono::seconds(2)) return;
     last = Clock::now();
@@ -132,7 +140,10 @@ std::string point_text(const K::Point_2& p) {
   return os.str();
 }
 
+template <class Backend>
 int run(const Options& o) {
+  typedef CGAL::Anisotropic_refinement_traits_2<Field, Backend> Traits;
+  typedef CGAL::Anisotropic_mesher_2<Traits, Criteria> Mesher;
   const Clock::time_point start = Clock::now();
   int first = 1;
   AV::Pslg_2<K> X = AV::IO::read_poly<K>(o.input, &first);
@@ -155,7 +166,7 @@ int run(const Options& o) {
   std::unique_ptr<Mesher> mesher_ptr;
   try { // a metric that is not positive definite somewhere: name the input with the point
     mesher_ptr = std::make_unique<Mesher>(X, Traits(field, o.normalize), criteria, o.max_sites);
-    const Mesher::Report& r = mesher_ptr->report();
+    const typename Mesher::Report& r = mesher_ptr->report();
     for (const auto& w : r.input_angle_warnings)
       std::cerr << "avmesh: warning: " << o.input << ": input angle of " << w.degrees
                 << " degrees in the metric at vertex " << w.vertex + first << " "
@@ -166,7 +177,7 @@ int run(const Options& o) {
     throw AV::Error(o.input + ": " + e.what());
   }
   Mesher& mesher = *mesher_ptr;
-  const Mesher::Report& r = mesher.report();
+  const typename Mesher::Report& r = mesher.report();
   const AV::Indexed_mesh_2<K> m = mesher.mesh();
   if (wants(o, "node")) AV::IO::write_triangle_files(m, o.output);
   if (wants(o, "vtu")) AV::IO::write_vtu(m, o.output + ".vtu");
@@ -178,7 +189,7 @@ int run(const Options& o) {
   // The quality reached, measured as the criteria measure it (in double, for the report).
   double min_angle = 180, max_radius = 0;
   for (const auto& t : m.triangles) {
-    const Criteria::Triangle p{{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]}};
+    const typename Criteria::Triangle p{{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]}};
     for (const auto& M : mesher.sample_metrics(t)) {
       min_angle = std::min(min_angle, Criteria::min_angle_degrees(M, p));
       max_radius = std::max(max_radius, Criteria::radius(M, p));
@@ -188,6 +199,7 @@ int run(const Options& o) {
     std::cout << "input:              " << o.input << " (" << X.vertices.size() << " vertices, "
               << X.segments.size() << " segments, " << X.holes.size() << " holes)\n"
               << "metric:             " << field.name() << (o.normalize ? " (diagram: det-normalised)" : "") << "\n"
+              << "backend:            " << Backend::name() << "\n"
               << "sites:              " << r.sites << " (" << r.segment_splits << " segment splits, "
               << r.violators_inserted << " violators, " << r.vetoed << " vetoed by encroachment)\n"
               << "triangles:          " << m.triangles.size() << "\n"
@@ -219,7 +231,8 @@ int main(int argc, char** argv) {
       std::cout << usage << AV::metric_presets_help();
       return 0;
     }
-    return run(o);
+    return o.backend == "bisector" ? run<AV::Bisector_conic_backend<K>>(o)
+                                   : run<AV::Algebraic_segment_backend<K>>(o);
   } catch (const Usage_error& e) {
     std::cerr << "avmesh: " << e.what() << " (avmesh --help for usage)\n";
     return 2;

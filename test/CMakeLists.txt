@@ -125,6 +125,12 @@ if(TARGET avmesh)
     "-DSTDOUT_REGEX=metric: +background/square.*complete: +yes")
   avmesh_cli_test(convex_hull 0 "-DARGS=${poly}/box.poly|--convex-hull|--output|${out}/box|--format|node"
     "-DSTDOUT_REGEX=input: .*8 vertices, 5 segments, 1 holes.*complete: +yes")
+  # Both backends build the same mesh (an independent cross-check of the two traits classes).
+  foreach(backend algebraic bisector)
+    avmesh_cli_test(face_${backend} 0
+      "-DARGS=${poly}/face.poly|--metric|const:0.3,0.1,30|--backend|${backend}|--output|${out}/face_${backend}|--format|node"
+      "-DSTDOUT_REGEX=backend: +${backend}.*sites: +104 .*triangles: +124.*complete: +yes")
+  endforeach()
   avmesh_cli_test(missing_file 1 -DARGS=no_such.poly "-DSTDERR_REGEX=^avmesh: no_such.poly: cannot open")
   avmesh_cli_test(bad_number 1 -DARGS=poly_bad/number.poly
     "-DSTDERR_REGEX=^avmesh: poly_bad/number.poly:3: bad number 'nan'")
