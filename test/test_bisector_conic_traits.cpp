@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "brute_force.h"
+#include "test_sites.h"
 
 namespace {
 
@@ -306,38 +307,10 @@ typedef CGAL::Anisotropic_voronoi_diagram_2<K, AV::Bisector_conic_backend<K>> Co
 typedef Algebraic_diagram::Site_2 Site;
 typedef Algebraic_diagram::Metric_2 Metric;
 
-double r10(double v) { return std::round(v * 1024) / 1024; }
-
-Metric metric(double l1, double l2, double t) {
-  const double c = std::cos(t), s = std::sin(t);
-  return Metric::from_doubles(r10(c * c * l1 + s * s * l2), r10(c * s * (l1 - l2)),
-                              r10(s * s * l1 + c * c * l2));
-}
-
-// The generators of test_diagram.cpp.
-std::vector<Site> random_sites(unsigned seed, int n) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> U(0, 1);
-  std::vector<Site> s;
-  for (int i = 0; i < n; ++i) {
-    const double l2 = 1 + 9 * U(rng), l1 = l2 * (1 + 99 * U(rng));
-    s.emplace_back(KPoint(r10(U(rng)), r10(U(rng))), metric(l1, l2, M_PI * U(rng)));
-  }
-  return s;
-}
-
-std::vector<Site> grid_sites(unsigned seed, int k) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> U(-0.3, 0.3);
-  std::vector<Site> s;
-  for (int i = 0; i < k; ++i)
-    for (int j = 0; j < k; ++j) {
-      const double x = (i + 0.5 + U(rng)) / k, y = (j + 0.5 + U(rng)) / k;
-      const double h1 = 1.5 * (1 + x / 2) / k, h2 = h1 / 3;
-      s.emplace_back(KPoint(r10(x), r10(y)), metric(1 / (h1 * h1), 1 / (h2 * h2), M_PI / 2 * x));
-    }
-  return s;
-}
+using avd_test::grid_sites;
+using avd_test::metric;
+using avd_test::r10;
+using avd_test::random_sites;
 
 template <class Backend>
 std::array<std::size_t, 3> local_arrangement(const std::vector<Site>& s, const K::Iso_rectangle_2& box) {

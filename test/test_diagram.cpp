@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "brute_force.h"
+#include "test_sites.h"
 
 #include <cmath>
 #include <random>
@@ -25,40 +26,10 @@ typedef K::FT FT;
 typedef std::array<std::size_t, 3> Triangle;
 namespace AV = CGAL::Anisotropic_Voronoi_2;
 
-double r10(double v) { return std::round(v * 1024) / 1024; }
-
-Metric metric(double l1, double l2, double t) {
-  const double c = std::cos(t), s = std::sin(t);
-  return Metric::from_doubles(r10(c * c * l1 + s * s * l2), r10(c * s * (l1 - l2)),
-                              r10(s * s * l1 + c * c * l2));
-}
-
-// Random sites in the unit square, eigenvalue ratios up to 1:100.
-std::vector<Site> random_sites(unsigned seed, int n) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> U(0, 1);
-  std::vector<Site> s;
-  for (int i = 0; i < n; ++i) {
-    const double l2 = 1 + 9 * U(rng), l1 = l2 * (1 + 99 * U(rng));
-    s.emplace_back(Point(r10(U(rng)), r10(U(rng))), metric(l1, l2, M_PI * U(rng)));
-  }
-  return s;
-}
-
-// A k x k jittered grid with a smooth metric whose sizes follow the spacing and whose
-// direction turns by 90 degrees across the square.
-std::vector<Site> grid_sites(unsigned seed, int k) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> U(-0.3, 0.3);
-  std::vector<Site> s;
-  for (int i = 0; i < k; ++i)
-    for (int j = 0; j < k; ++j) {
-      const double x = (i + 0.5 + U(rng)) / k, y = (j + 0.5 + U(rng)) / k;
-      const double h1 = 1.5 * (1 + x / 2) / k, h2 = h1 / 3;
-      s.emplace_back(Point(r10(x), r10(y)), metric(1 / (h1 * h1), 1 / (h2 * h2), M_PI / 2 * x));
-    }
-  return s;
-}
+using avd_test::grid_sites;
+using avd_test::metric;
+using avd_test::r10;
+using avd_test::random_sites;
 
 // Points in the diagram's box, on a 2^-12 grid so that a few land on arcs of simple inputs.
 void expect_locate_matches_brute_force(const Diagram& d, unsigned seed, int samples) {
