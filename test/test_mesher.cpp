@@ -237,6 +237,17 @@ TEST(Mesher, MeshIsTheDualOfTheTrueDiagramOfItsSites) {
     EXPECT_EQ(mesher.domain_side(v->point()), CGAL::ON_UNBOUNDED_SIDE);
 }
 
+TEST(Mesher, FreeFunctionGivesTheMesherSMesh) {
+  const Field field = constant(1, 0, 1);
+  Mesher mesher(unit_square(), Traits(field), Criteria(20, 0.3));
+  mesher.refine_mesh();
+  Mesher::Report report;
+  const Mesh m = CGAL::refine_anisotropic_mesh_2(unit_square(), field, Criteria(20, 0.3), 0, &report);
+  EXPECT_EQ(m.triangles, mesher.mesh().triangles);
+  EXPECT_EQ(m.vertices, mesher.mesh().vertices);
+  EXPECT_EQ(report.sites, mesher.report().sites);
+}
+
 TEST(Mesher, BudgetStopsRefinementAndSaysSo) {
   Mesher mesher(unit_square(), Traits(constant(1, 0, 1)), Criteria(20, 0.02), 40);
   std::size_t steps = 0;

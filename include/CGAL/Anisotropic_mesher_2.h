@@ -501,6 +501,26 @@ private:
   Report report_;
 };
 
+/*!
+ * \ingroup PkgAnisotropicVoronoi2Ref
+ * Refines X under `field` with `criteria` (Section 9) and returns the mesh, as
+ * `refine_Delaunay_mesh_2()` does for `Mesh_2`. `report`, if given, receives how refinement went
+ * (whether `max_sites` stopped it, the input angles and the triangles they force).
+ */
+template <class MetricField>
+Anisotropic_Voronoi_2::Indexed_mesh_2<typename MetricField::Kernel> refine_anisotropic_mesh_2(
+    const Anisotropic_Voronoi_2::Pslg_2<typename MetricField::Kernel>& X, const MetricField& field,
+    const Anisotropic_mesh_criteria_2<typename MetricField::Kernel>& criteria =
+        Anisotropic_mesh_criteria_2<typename MetricField::Kernel>(),
+    std::size_t max_sites = 0,
+    typename Anisotropic_mesher_2<Anisotropic_refinement_traits_2<MetricField>>::Report* report = nullptr) {
+  typedef Anisotropic_refinement_traits_2<MetricField> Traits;
+  Anisotropic_mesher_2<Traits> mesher(X, Traits(field), criteria, max_sites);
+  mesher.refine_mesh();
+  if (report) *report = mesher.report();
+  return mesher.mesh();
+}
+
 } // namespace CGAL
 
 #endif
