@@ -16,6 +16,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 #include <set>
 
 namespace {
@@ -281,6 +282,52 @@ TEST(Mesher, GammaAndInputAngleBoundFollowTheorem11) {
               2 * std::asin(1.0629 * 1.0629 / 2) * 180 / M_PI, 0.02);
   EXPECT_THROW(Criteria(21, 0), CGAL::Anisotropic_Voronoi_2::Error);
   EXPECT_THROW(Criteria(20, -1), CGAL::Anisotropic_Voronoi_2::Error);
+}
+
+// Is_encroached_2 against exact sampling of the segment: at 257 rational points p of ab,
+// d_w(p)^2 < min(d_a(p)^2, d_b(p)^2) in Gmpq. A sample that is nearer to w proves
+// encroachment; where no sample is, the predicate may only say yes if the sampled margin is
+// tiny (the dip lies between samples). Random sites and metrics decide in the interval filter;
+// the two tangent cases (w's circle touches the diametral circle of ab at its midpoint, or
+// misses it by 2^-40) make it fail, and the exact path must give "no" and "yes".
+TEST(RefinementTraits, EncroachmentAgreesWithExactSampling) {
+  typedef Traits::Site_2 Site;
+  const Traits::Is_encroached_2 encroaches = Traits(constant(1, 0, 1)).is_encroached_2_object();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0, 1);
+  auto random_site = [&] {
+    const double l1 = 1 + 9 * U(rng), l2 = 1 + 9 * U(rng), t = M_PI * U(rng);
+    const double c = std::cos(t), n = std::sin(t);
+    return Site(Point(U(rng), U(rng)), Metric::from_doubles(l1 * c * c + l2 * n * n, (l1 - l2) * c * n, l1 * n * n + l2 * c * c));
+  };
+  int yes = 0, no = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Site a = random_site(), b = random_site(), w = random_site();
+    bool sampled = false;
+    double margin = 1e300; // min over samples of d_w^2 - min(d_a^2, d_b^2), relative
+    for (int k = 0; k <= 256; ++k) {
+      const FT t(k, 256);
+      const Point p(a.point.x() + t * (b.point.x() - a.point.x()), a.point.y() + t * (b.point.y() - a.point.y()));
+      const FT dw = w.metric.squared_distance(p, w.point),
+               dn = (CGAL::min)(a.metric.squared_distance(p, a.point), b.metric.squared_distance(p, b.point));
+      sampled = sampled || dw < dn;
+      margin = (std::min)(margin, CGAL::to_double(dw - dn) / (1e-12 + CGAL::to_double(dn)));
+    }
+    const bool predicate = encroaches(w, a, b);
+    if (sampled) {
+      EXPECT_TRUE(predicate) << "trial " << trial;
+    } else if (predicate) {
+      EXPECT_LT(margin, 1e-2) << "trial " << trial;
+    }
+    (predicate ? yes : no) += 1;
+  }
+  EXPECT_GT(yes, 30);
+  EXPECT_GT(no, 30);
+  const Metric I(1, 0, 1);
+  const Site a(Point(0, 0), I), b(Point(2, 0), I);
+  EXPECT_FALSE(encroaches(Site(Point(1, 1), I), a, b)); // touches at (1, 0): not strictly nearer
+  EXPECT_TRUE(encroaches(Site(Point(1, 1 - std::ldexp(1.0, -40)), I), a, b));
+  EXPECT_FALSE(encroaches(Site(Point(1, 1 + std::ldexp(1.0, -40)), I), a, b));
 }
 
 // The exact area of Omega by an independent route: a constrained Delaunay triangulation of X

@@ -118,6 +118,7 @@ public:
     for (const Point_2& p : X_.vertices) {
       size_metric_.push_back(traits_.size_metric(p));
       sites.emplace_back(p, traits_.diagram_metric(size_metric_.back()));
+      approx_.push_back(traits_.approximate_site_2_object()(sites.back()));
     }
     const Anisotropic_voronoi_diagram_2<Kernel, typename Traits::Backend> start(
       sites.begin(), sites.end(), Diagram::default_box(sites));
@@ -222,6 +223,7 @@ public:
 
 private:
   typedef typename Diagram::Vertex_const_handle Vertex;
+  typedef typename Traits::Site_approximation Site_approximation;
 
   struct Subsegment {
     std::size_t a, b, segment; // sites at the ends; the input segment it is part of
@@ -238,13 +240,16 @@ private:
   bool encroached(const Subsegment& s) const {
     const auto& sites = diagram_->sites();
     for (std::size_t w = 0; w < sites.size(); ++w)
-      if (w != s.a && w != s.b && encroaches(sites[w], s)) return true;
+      if (w != s.a && w != s.b && encroaches(w, s)) return true;
     return false;
   }
 
-  bool encroaches(const Site_2& w, const Subsegment& s) const {
+  bool encroaches(std::size_t w, const Subsegment& s) const {
+    return encroaches(diagram_->sites()[w], approx_[w], s);
+  }
+  bool encroaches(const Site_2& w, const Site_approximation& wi, const Subsegment& s) const {
     const auto& sites = diagram_->sites();
-    return traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b]);
+    return traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b], wi, approx_[s.a], approx_[s.b]);
   }
 
   // Splits subsegment i at its rounded anisotropic midpoint, or on a concentric shell around
@@ -278,10 +283,11 @@ private:
     const boost::optional<typename Diagram::Face_const_handle> f = diagram_->locate_face(p);
     const std::size_t i = f ? diagram_->insert(s, *f) : diagram_->insert(s);
     size_metric_.push_back(M);
+    approx_.push_back(traits_.approximate_site_2_object()(s));
     marker_.push_back(marker);
     report_.sites = diagram_->sites().size();
     for (std::size_t j = 0; j < subs_.size(); ++j)
-      if (subs_[j].alive && subs_[j].a != i && subs_[j].b != i && encroaches(s, subs_[j]))
+      if (subs_[j].alive && subs_[j].a != i && subs_[j].b != i && encroaches(i, subs_[j]))
         encroached_.push_back(j);
     return i;
   }
@@ -292,7 +298,8 @@ private:
     // the vertex is gone (a later site took its place) or the rounding left its cells. The
     // coarse rounding is tried first, then the full one.
     const typename Traits::Round_point_2 round = traits_.round_point_2_object();
-    auto in_cells = [&](const Point_2& p) {
+    auto in_cells = [&](const Point_2& p) { // (a backend's box may be loose: p may even leave the box)
+      if (diagram_->box().has_on_unbounded_side(p)) return false;
       const std::vector<std::size_t> at = diagram_->locate(p);
       return std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end());
     };
@@ -306,9 +313,10 @@ private:
       ++report_.rounding_failures;
     }
     const Site_2 s(p, traits_.diagram_metric(traits_.size_metric(p)));
+    const Site_approximation si = traits_.approximate_site_2_object()(s);
     bool vetoed = false;
     for (std::size_t j = 0; j < subs_.size(); ++j)
-      if (subs_[j].alive && encroaches(s, subs_[j])) {
+      if (subs_[j].alive && encroaches(s, si, subs_[j])) {
         encroached_.push_back(j);
         vetoed = true;
       }
@@ -355,13 +363,10 @@ private:
   void scan() {
     std::vector<Violator> found;
     report_.forced_triangles.clear();
-    const typename Criteria::Is_bad is_bad = criteria_.is_bad_object();
     for_each_voronoi_vertex_in_domain([&](Vertex v, const std::vector<std::size_t>& o) {
       bool violator = !diagram_->is_wedged(v);
       for (const Triangle& t : fan(o)) {
-        typename Criteria::Quality q;
-        const Mesh_2::Face_badness b =
-          is_bad({{point(t[0]), point(t[1]), point(t[2])}}, sample_metrics(t), q);
+        const Mesh_2::Face_badness b = badness(t);
         if (b == Mesh_2::NOT_BAD) continue;
         if (b == Mesh_2::BAD && forced_by_input(t)) report_.forced_triangles.push_back(t);
         else violator = true;
@@ -377,6 +382,21 @@ private:
     std::stable_sort(found.begin(), found.end(),
                      [](const Violator& a, const Violator& b) { return Policy()(a.key, b.key); });
     violators_.assign(found.begin(), found.end());
+  }
+
+  // The criteria's verdict on t. A triangle's vertices and metrics never change, and most
+  // triangles outlive many scans: each is judged once, under its rotation that starts at its
+  // smallest index (which keeps its orientation).
+  Mesh_2::Face_badness badness(const Triangle& t) {
+    Triangle key = t;
+    std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+    auto it = badness_.find(key);
+    if (it == badness_.end()) {
+      typename Criteria::Quality q;
+      it = badness_.emplace(key, criteria_.is_bad_object()({{point(t[0]), point(t[1]), point(t[2])}},
+                                                           sample_metrics(t), q)).first;
+    }
+    return it->second;
   }
 
   // Is t's small angle an input angle: two of its edges are subsegments meeting at an input
@@ -492,11 +512,13 @@ private:
   std::size_t max_sites_;
   std::unique_ptr<Diagram> diagram_;
   std::vector<Metric_2> size_metric_;
+  std::vector<Site_approximation> approx_; // of each site, for the filters
   std::vector<int> marker_;
   std::vector<Subsegment> subs_;
   std::vector<std::size_t> segments_at_; // input segments at each input vertex
   std::deque<std::size_t> encroached_;
   std::deque<Violator> violators_;
+  std::map<Triangle, Mesh_2::Face_badness> badness_; // of the triangles judged so far
   bool done_ = false, scanned_without_progress_ = false;
   Report report_;
 };

@@ -62,40 +62,78 @@ public:
     return normalized_ ? Metric_2(FT(c) * M.m11(), FT(c) * M.m12(), FT(c) * M.m22()) : M;
   }
 
+  /// A site as intervals around x, y, m11, m12, m22: what the filters of the predicates use.
+  typedef std::array<Interval_nt<false>, 5> Site_approximation;
+
+  struct Approximate_site_2 {
+    Site_approximation operator()(const Site_2& s) const {
+      return {{CGAL::to_interval(s.point.x()), CGAL::to_interval(s.point.y()), CGAL::to_interval(s.metric.m11()),
+               CGAL::to_interval(s.metric.m12()), CGAL::to_interval(s.metric.m22())}};
+    }
+  };
+
   /*!
    * Does site w encroach upon the segment ab between sites a and b (Section 9): is some point p
    * of ab strictly closer to w than to both a and b? Along p(t) = a + t(b-a),
    * d_a^2 = t^2 La and d_b^2 = (1-t)^2 Lb, so a owns [0, tz] and b owns [tz, 1] with
    * tz = rho/(1+rho), rho = sqrt(Lb/La); on each part d_w^2 - d_owner^2 is a quadratic in t.
    * Its minimum is at an end or at its vertex, and its sign at tz is that of P + Q rho: all
-   * exact, with one comparison of squares for the square root.
+   * exact, with one comparison of squares for the square root, and decided with intervals
+   * first (every answer the filter gives is certain; the rest go to the exact path).
    */
   struct Is_encroached_2 {
     bool operator()(const Site_2& w, const Site_2& a, const Site_2& b) const {
-      const auto D = b.point - a.point, aw = a.point - w.point;
-      const FT La = a.metric.squared_length(D), Lb = b.metric.squared_length(D);
-      const FT Lw = w.metric.squared_length(D), beta = w.metric.inner_product(D, aw),
-               gamma = w.metric.squared_length(aw);
-      const FT R = Lb / La; // rho^2
-      // g_a = d_w^2 - d_a^2 on [0, tz] and g_b = d_w^2 - d_b^2 on [tz, 1], as A t^2 + B t + C.
-      const std::array<FT, 3> ga{{Lw - La, 2 * beta, gamma}}, gb{{Lw - Lb, 2 * beta + 2 * Lb, gamma - Lb}};
-      if (sign_at_tz(ga, R) == NEGATIVE) return true; // g_a(tz) = g_b(tz)
-      return dips_below_zero(ga, La, Lb, true) || dips_below_zero(gb, La, Lb, false);
+      const Approximate_site_2 approx;
+      return (*this)(w, a, b, approx(w), approx(a), approx(b));
+    }
+    /// The same, given the sites' interval approximations (a mesher keeps them).
+    bool operator()(const Site_2& w, const Site_2& a, const Site_2& b, const Site_approximation& wi,
+                    const Site_approximation& ai, const Site_approximation& bi) const {
+      { // Interval filter: every comparison it cannot decide throws, and the exact path decides.
+        Protect_FPU_rounding<true> upward;
+        try {
+          return encroaches(wi, ai, bi);
+        } catch (Uncertain_conversion_exception&) {}
+      }
+      return encroaches(exact(w), exact(a), exact(b));
     }
 
   private:
+    static std::array<FT, 5> exact(const Site_2& s) {
+      return {{s.point.x(), s.point.y(), s.metric.m11(), s.metric.m12(), s.metric.m22()}};
+    }
+
+    template <class NT>
+    static NT inner(const std::array<NT, 5>& m, const NT& ux, const NT& uy, const NT& vx, const NT& vy) {
+      return m[2] * ux * vx + m[3] * (ux * vy + uy * vx) + m[4] * uy * vy;
+    }
+
+    template <class NT>
+    static bool encroaches(const std::array<NT, 5>& w, const std::array<NT, 5>& a, const std::array<NT, 5>& b) {
+      const NT Dx = b[0] - a[0], Dy = b[1] - a[1], ax = a[0] - w[0], ay = a[1] - w[1];
+      const NT La = inner(a, Dx, Dy, Dx, Dy), Lb = inner(b, Dx, Dy, Dx, Dy);
+      const NT Lw = inner(w, Dx, Dy, Dx, Dy), beta = inner(w, Dx, Dy, ax, ay), gamma = inner(w, ax, ay, ax, ay);
+      const NT R = Lb / La; // rho^2
+      // g_a = d_w^2 - d_a^2 on [0, tz] and g_b = d_w^2 - d_b^2 on [tz, 1], as A t^2 + B t + C.
+      const std::array<NT, 3> ga{{Lw - La, 2 * beta, gamma}}, gb{{Lw - Lb, 2 * beta + 2 * Lb, gamma - Lb}};
+      if (sign_at_tz(ga, R) == NEGATIVE) return true; // g_a(tz) = g_b(tz)
+      return dips_below_zero(ga, La, Lb, true) || dips_below_zero(gb, La, Lb, false);
+    }
     // q(tz) (1+rho)^2 = (A+B+C) R + C + (B+2C) rho.
-    static Sign sign_at_tz(const std::array<FT, 3>& q, const FT& R) {
-      const FT P = (q[0] + q[1] + q[2]) * R + q[2], Q = q[1] + 2 * q[2];
+    template <class NT>
+    static Sign sign_at_tz(const std::array<NT, 3>& q, const NT& R) {
+      const NT P = (q[0] + q[1] + q[2]) * R + q[2], Q = q[1] + 2 * q[2];
       const Sign sp = CGAL::sign(P), sq = CGAL::sign(Q);
       if (sq == ZERO || sp == sq) return sp;
       if (sp == ZERO) return sq;
-      return sp * CGAL::sign(P * P - Q * Q * R); // |P| vs |Q| rho
+      const Sign s = CGAL::sign(P * P - Q * Q * R); // |P| vs |Q| rho
+      return sp * s;
     }
     // Is the vertex t* of a convex q inside (0, tz) (first part) or (tz, 1), with q(t*) < 0?
-    static bool dips_below_zero(const std::array<FT, 3>& q, const FT& La, const FT& Lb, bool first) {
+    template <class NT>
+    static bool dips_below_zero(const std::array<NT, 3>& q, const NT& La, const NT& Lb, bool first) {
       if (q[0] <= 0) return false; // concave or linear: the minimum is at an end
-      const FT t = -q[1] / (2 * q[0]);
+      const NT t = -q[1] / (2 * q[0]);
       if (!(t > 0 && t < 1)) return false;
       // t < tz  <=>  t sqrt(La) < (1-t) sqrt(Lb)  <=>  t^2 La < (1-t)^2 Lb (both sides >= 0)
       const Comparison_result c = CGAL::compare(t * t * La, (1 - t) * (1 - t) * Lb);
@@ -153,6 +191,7 @@ public:
     }
   };
 
+  Approximate_site_2 approximate_site_2_object() const { return {}; }
   Is_encroached_2 is_encroached_2_object() const { return {}; }
   Construct_split_parameter_2 construct_split_parameter_2_object() const { return {}; }
   Construct_shell_parameter_2 construct_shell_parameter_2_object() const { return {}; }

@@ -103,6 +103,7 @@ public:
 
 private:
   typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
+  typedef typename Base::Geom_traits::Conic_coefficients Conic_coefficients;
 
   // Keeps the owner of a face that an inserted curve splits, and records the faces that
   // inserted curves touch (a curve may also dangle in a face without splitting it).
@@ -127,6 +128,7 @@ private:
   std::size_t insert_from(const Site_2& s, boost::optional<Face_const_handle> hint) {
     const std::size_t n = this->sites_.size();
     this->check_new_site(s, n, taken_);
+    new_bisectors_.clear();
     const Paraboloid ps{n, s, this->box_};
 
     typedef std::chrono::steady_clock Clock;
@@ -238,8 +240,17 @@ private:
     for (auto it = g->inner_ccbs_begin(); it != g->inner_ccbs_end(); ++it) ccb(*it);
   }
 
-  typename Base::Geom_traits::Conic_coefficients bisector(const Paraboloid& a, std::size_t u) const {
-    return Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_});
+  // d_a^2 - d_u^2. An insertion asks for the same few bisectors at every edge and vertex it
+  // looks at, and for those of neighbouring sites again in the next insertions: they are kept,
+  // those of the site being inserted until the insertion ends (it may fail), the others for good.
+  const Conic_coefficients& bisector(const Paraboloid& a, std::size_t u) const {
+    std::map<std::pair<std::size_t, std::size_t>, Conic_coefficients>& cache =
+        a.index == this->sites_.size() ? new_bisectors_ : bisectors_;
+    const auto key = std::make_pair(a.index, u);
+    auto it = cache.find(key);
+    if (it == cache.end())
+      it = cache.emplace(key, Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_})).first;
+    return it->second;
   }
 
   // A certified box around the edge of h. An edge between faces owned by u and v lies on
@@ -285,7 +296,7 @@ private:
     const auto key = std::make_pair(static_cast<const void*>(&*v), u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const auto f = bisector(ps, u);
+    const Conic_coefficients& f = bisector(ps, u);
     const auto p = this->backend().to_interval(v->point());
     const Interval r = Anisotropic_Voronoi_2::internal::evaluate(f, Interval_box{p[0], p[1]});
     Sign sg = ZERO;
@@ -369,6 +380,7 @@ private:
   }
 
   std::map<Point_2, std::size_t> taken_;
+  mutable std::map<std::pair<std::size_t, std::size_t>, Conic_coefficients> bisectors_, new_bisectors_;
   Split_observer observer_;
   Statistics stats_;
 };

@@ -29,18 +29,31 @@ public:
   /// positive multiple of it such as Section 9's (det M)^(-1/2) M).
   Metric_2 diagram_metric(const Metric_2& M) const;
 
+  /// Intervals around a site's x, y, m11, m12, m22 (`std::array<Interval_nt<false>, 5>`):
+  /// what the predicates' filters read, so that a mesher can compute them once per site.
+  typedef unspecified_type Site_approximation;
+  /// Functor: `Site_approximation operator()(const Site_2& s)`.
+  typedef unspecified_type Approximate_site_2;
   /// Functor: `bool operator()(const Site_2& w, const Site_2& a, const Site_2& b)`, exact: is
-  /// some point of the segment ab strictly closer to w than to a and b?
+  /// some point of the segment ab strictly closer to w than to a and b? Also
+  /// `bool operator()(w, a, b, wi, ai, bi)` with the three sites' `Site_approximation`s.
   typedef unspecified_type Is_encroached_2;
   /// Functor: `Kernel::FT operator()(const Site_2& a, const Site_2& b, const Kernel::FT& ta, const Kernel::FT& tb)`,
   /// the parameter in (ta, tb), along the input segment, of the point that splits the
   /// subsegment ab (its anisotropic midpoint, rounded to a rational).
   typedef unspecified_type Construct_split_parameter_2;
-  /// Functor: `Kernel::Point_2 operator()(const std::array<Interval_nt<>, 2>& box)`, a rational
-  /// point in the interval box of an algebraic point.
+  /// Functor: `Kernel::FT operator()(const Kernel::FT& t, const Kernel::FT& t_apex, double length, const Kernel::FT& ta, const Kernel::FT& tb)`,
+  /// the parameter in (ta, tb) of a split point on a concentric shell around the input vertex
+  /// at `t_apex` (the input segment has `length` in that vertex's metric), near `t`.
+  typedef unspecified_type Construct_shell_parameter_2;
+  /// Functor: `Kernel::Point_2 operator()(const std::array<Interval_nt<>, 2>& box, double scale)`,
+  /// a rational point near the algebraic point in `box`, on a grid of step about `scale`/1024
+  /// (`scale` > 0) or at the box's centre (`scale` = 0).
   typedef unspecified_type Round_point_2;
 
+  Approximate_site_2 approximate_site_2_object() const;
   Is_encroached_2 is_encroached_2_object() const;
   Construct_split_parameter_2 construct_split_parameter_2_object() const;
+  Construct_shell_parameter_2 construct_shell_parameter_2_object() const;
   Round_point_2 round_point_2_object() const;
 };

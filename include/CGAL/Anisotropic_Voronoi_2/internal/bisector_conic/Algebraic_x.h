@@ -36,7 +36,10 @@ struct Algebraic_x {
 private:
   // A double approximation by plain bisection, certified by interval signs at two nearby
   // doubles inside the kernel's isolating interval (whose polynomial is square-free, so it
-  // changes sign exactly once there); the isolating interval itself if that fails.
+  // changes sign exactly once there), widened up to a relative 1e-6 where the double
+  // evaluation is coarse. If that fails, the isolating interval refined exactly to a relative
+  // width of 2^-40: users of the interval (a mesher rounding a Voronoi vertex) need it tight,
+  // not only certified.
   static Interval enclose(const Algebraic_real& a) {
     const Interval l = to_ia(a.low()), u = to_ia(a.high());
     const std::vector<Interval> p = to_ia(a.polynomial());
@@ -51,15 +54,18 @@ private:
       for (auto it = d.rbegin(); it != d.rend(); ++it) v = v * m + *it;
       if ((v > 0) == (sl == POSITIVE)) lo = m; else hi = m;
     }
-    const double m = 0.5 * lo + 0.5 * hi, delta = 1e-14 * (std::abs(m) + 1e-300) + 1e-300;
-    const double a0 = m - delta, a1 = m + delta;
-    if (a0 > l.sup() && a1 < u.inf()) {
+    const double m = 0.5 * lo + 0.5 * hi;
+    for (double rel = 1e-14; rel < 1e-5; rel *= 100) { // wider, if double evaluation was coarse
+      const double delta = rel * (std::abs(m) + 1e-300) + 1e-300, a0 = m - delta, a1 = m + delta;
+      if (!(a0 > l.sup() && a1 < u.inf())) break;
       const Interval v0 = evaluate(p, Interval(a0)), v1 = evaluate(p, Interval(a1));
       const Sign s0 = v0.inf() > 0 ? POSITIVE : v0.sup() < 0 ? NEGATIVE : ZERO;
       const Sign s1 = v1.inf() > 0 ? POSITIVE : v1.sup() < 0 ? NEGATIVE : ZERO;
       if (s0 == sl && s1 == -sl) return Interval(a0, a1);
     }
-    return Interval(l.inf(), u.sup());
+    const Rational relative(std::ldexp(1.0, -40)), absolute(std::ldexp(1.0, -62));
+    for (int i = 0; i < 200 && a.high() - a.low() > CGAL::abs(a.low()) * relative + absolute; ++i) a.refine();
+    return Interval(to_ia(a.low()).inf(), to_ia(a.high()).sup());
   }
 };
 
