@@ -1,6 +1,6 @@
 // Timed driver: the exact diagram for n sites, random or mesh-like, with one backend, either
 // at once (envelope) or by insertion into a loose diagram of the unit square (loose).
-//   bench_diagram [--backend algebraic|conic] [--input random|mesh] [--order file|random|morton]
+//   bench_diagram [--backend bisector|algebraic|conic] [--input random|mesh] [--order file|random|morton]
 //                 [--method envelope|loose] N...
 //   bench_diagram --input mesh --write-sites FILE N    (the same sites in avd's format)
 // Sites lie in the unit square (coordinates and metric entries on a 2^-20 grid, see
@@ -9,6 +9,7 @@
 // time of the last tenth of the insertions (into a diagram of 0.9n-n sites), and the faces
 // searched and bisectors inserted per insertion.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
@@ -96,7 +97,7 @@ void write_sites(const std::string& input, int n, const std::string& file) {
 }
 
 int main(int argc, char** argv) {
-  std::string backend = "algebraic", input = "mesh", order = "file", method = "envelope";
+  std::string backend = "bisector", input = "mesh", order = "file", method = "envelope";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--backend") && i + 1 < argc) backend = argv[++i];
     else if (!std::strcmp(argv[i], "--input") && i + 1 < argc) input = argv[++i];
@@ -108,7 +109,9 @@ int main(int argc, char** argv) {
     }
     else {
       const int n = std::atoi(argv[i]);
-      if (backend == "algebraic")
+      if (backend == "bisector")
+        run<CGAL::Anisotropic_Voronoi_2::Bisector_conic_backend<K>>(input, order, method, n, "bisector");
+      else if (backend == "algebraic")
         run<CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>(input, order, method, n,
                                                                        "algebraic");
       else if (backend == "conic")

@@ -77,9 +77,7 @@ $B --header
 rows "$B" --mesh2 0.1 unit_square
 rows "$B" --mesh2 0.01 unit_square
 rows "$B" unit_square:identity:0.1
-# The goal case (about 10^4 triangles) takes minutes at about 30 sites per second: bounded.
-rows "$B" --max-sites 2000 unit_square:identity:0.01
+rows "$B" unit_square:identity:0.01
 anisotropic unit_square linear
 anisotropic unit_square hypshock
-# polar2 runs at one or two sites per second: bounded to keep the run near 20 minutes.
-anisotropic ugawg_cube_cylinder_z0 polar2 --max-sites 300
+anisotropic ugawg_cube_cylinder_z0 polar2 --max-sites 20000

@@ -2,6 +2,7 @@
 // Exit status: 0 success, 1 bad input (file contents, missing file), 2 bad usage.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_sites.h>
@@ -24,7 +25,7 @@ namespace AV = CGAL::Anisotropic_Voronoi_2;
 typedef std::chrono::steady_clock Clock;
 
 const char* const usage =
-    "usage: avd SITES.txt [--box XMIN YMIN XMAX YMAX] [--backend algebraic|bisector|conic]\n"
+    "usage: avd SITES.txt [--box XMIN YMIN XMAX YMAX] [--backend bisector|algebraic|conic]\n"
     "           [--svg FILE] [--isocontours] [--dual] [--locate POINTS.txt]\n"
     "           [--method envelope|loose]\n"
     "SITES.txt: one site `x y m11 m12 m22` per line, `#` starts a comment.\n"
@@ -39,7 +40,7 @@ struct Usage_error : std::runtime_error {
 };
 
 struct Options {
-  std::string sites, svg, locate, backend = "algebraic", method = "envelope";
+  std::string sites, svg, locate, backend = "bisector", method = "envelope";
   boost::optional<Box> box;
   bool isocontours = false, dual = false, help = false;
 };
@@ -68,7 +69,7 @@ Options parse_options(int argc, char** argv) {
     } else if (a == "--backend") {
       o.backend = value(i);
       if (o.backend != "algebraic" && o.backend != "bisector" && o.backend != "conic")
-        throw Usage_error("unknown backend '" + o.backend + "' (available: algebraic, bisector, conic)");
+        throw Usage_error("unknown backend '" + o.backend + "' (available: bisector, algebraic, conic)");
     } else if (a == "--method") {
       o.method = value(i);
       if (o.method != "envelope" && o.method != "loose")
@@ -220,10 +221,10 @@ int main(int argc, char** argv) {
     const Input in = read_input(o);
     if (o.backend == "conic")
       run<AV::Conic_backend<K>>(o, in, start);
-    else if (o.backend == "bisector")
-      run<AV::Bisector_conic_backend<K>>(o, in, start);
-    else
+    else if (o.backend == "algebraic")
       run<AV::Algebraic_segment_backend<K>>(o, in, start);
+    else
+      run<AV::Bisector_conic_backend<K>>(o, in, start);
   } catch (const std::exception& e) {
     std::cerr << "avd: " << one_line(e.what()) << '\n';
     return 1;

@@ -4,6 +4,7 @@
 // 1 bad input (file contents, missing file, metric), 2 bad usage.
 #include <CGAL/Anisotropic_mesher_2.h>
 #include <CGAL/Anisotropic_metric_field_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/IO/read_poly.h>
 #include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
@@ -30,7 +31,7 @@ typedef std::chrono::steady_clock Clock;
 const char* const usage =
     "usage: avmesh INPUT.poly [--metric SPEC] [--min-angle DEG] [--max-radius R]\n"
     "              [--max-sites N] [--output BASENAME] [--format node,vtu,msh,svg]\n"
-    "              [--svg-diagram] [--convex-hull] [--no-normalize] [--backend algebraic|bisector]\n"
+    "              [--svg-diagram] [--convex-hull] [--no-normalize] [--backend bisector|algebraic]\n"
     "              [--quiet|--verbose]\n"
     "--min-angle: no angle below DEG degrees as measured by M at the vertices and centroid of\n"
     "             each triangle (default 20, at most 20.7); --max-radius: circumradius in M at\n"
@@ -39,8 +40,8 @@ const char* const usage =
     "--svg-diagram: draw the anisotropic Voronoi diagram under the mesh (like Figure 1).\n"
     "--convex-hull: mesh the convex hull of the input (triangle -c). --no-normalize: define the\n"
     "             diagram by M itself instead of (det M)^(-1/2) M (Section 9's variant).\n"
-    "--backend: the arrangement traits of the diagram: CGAL's algebraic segment traits (default)\n"
-    "             or this package's filtered conic traits (faster; see the manual).\n"
+    "--backend: the arrangement traits of the diagram: this package's filtered conic traits\n"
+    "             (default) or CGAL's algebraic segment traits (slower; see the manual).\n"
     "--metric SPEC (default identity):\n";
 
 struct Usage_error : std::runtime_error {
@@ -48,7 +49,7 @@ struct Usage_error : std::runtime_error {
 };
 
 struct Options {
-  std::string input, metric = "identity", output, formats = "node,svg", backend = "algebraic";
+  std::string input, metric = "identity", output, formats = "node,svg", backend = "bisector";
   double min_angle = 20, max_radius = 0;
   std::size_t max_sites = 0;
   bool convex_hull = false, normalize = true, svg_diagram = false, quiet = false, verbose = false,
@@ -88,7 +89,7 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--backend") {
       o.backend = value(i);
       if (o.backend != "algebraic" && o.backend != "bisector")
-        throw Usage_error("unknown backend '" + o.backend + "' (available: algebraic, bisector)");
+        throw Usage_error("unknown backend '" + o.backend + "' (available: bisector, algebraic)");
     }
     else if (a == "--format") o.formats = value(i);
     else if (a == "--svg-diagram") o.svg_diagram = true;
@@ -231,8 +232,8 @@ int main(int argc, char** argv) {
       std::cout << usage << AV::metric_presets_help();
       return 0;
     }
-    return o.backend == "bisector" ? run<AV::Bisector_conic_backend<K>>(o)
-                                   : run<AV::Algebraic_segment_backend<K>>(o);
+    return o.backend == "algebraic" ? run<AV::Algebraic_segment_backend<K>>(o)
+                                    : run<AV::Bisector_conic_backend<K>>(o);
   } catch (const Usage_error& e) {
     std::cerr << "avmesh: " << e.what() << " (avmesh --help for usage)\n";
     return 2;

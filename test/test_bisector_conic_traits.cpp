@@ -1,8 +1,10 @@
 // Bisector_conic_traits_2 against values worked out by hand, against exact rational brute
 // force, and, for whole arrangements and diagrams, against Arr_algebraic_segment_traits_2.
+#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_traits_2.h>
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Arrangement_2.h>
 
 #include <gtest/gtest.h>
@@ -302,7 +304,7 @@ TEST(BisectorConicTraits, ExactOnlyModeGivesTheSameAnswers) {
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
 typedef K::FT FT;
 typedef K::Point_2 KPoint;
-typedef CGAL::Anisotropic_voronoi_diagram_2<K> Algebraic_diagram;
+typedef CGAL::Anisotropic_voronoi_diagram_2<K, AV::Algebraic_segment_backend<K>> Algebraic_diagram;
 typedef CGAL::Anisotropic_voronoi_diagram_2<K, AV::Bisector_conic_backend<K>> Conic_diagram;
 typedef Algebraic_diagram::Site_2 Site;
 typedef Algebraic_diagram::Metric_2 Metric;
@@ -406,6 +408,54 @@ TEST(BisectorConicDiagram, IdentityAndConstantMetricsGiveLineBisectors) {
   }
   expect_same_diagram(id, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(2, 2)));
   expect_same_diagram(aff, K::Iso_rectangle_2(KPoint(-1, -1), KPoint(2, 2)));
+}
+
+// Mirror-image sites (p, M) and (sigma p, sigma M sigma) for the mirror y = x have a line pair
+// for bisector, one line being the mirror: here (x - y)(3(x + y) - 8) and (x - y)(8(x + y) - 36),
+// two curves with a common component (the bundled cube-cylinder domain has such pairs). The
+// traits split each pair into its lines, so the two bisectors overlap along the mirror. (The
+// true diagram of these sites cannot be built: lower_envelope_3 fails a precondition of
+// Envelope_pm_dcel.h in CGAL 5.5, with either backend.) The loose diagram by insertion is
+// checked against exact brute force on a 2^-6 grid, many samples on the mirror, where
+// x + y < 2: beyond 3(x + y) = 8 sites 0 and 1 have orphans (the far quadrants of their line
+// pair, which touch their cells at one point), which a loose diagram need not have.
+TEST(BisectorConicDiagram, BisectorsSharingALine) {
+  const std::vector<Site> s = {Site(KPoint(1, 0), Metric(FT(4), FT(0), FT(1))),
+                               Site(KPoint(0, 1), Metric(FT(1), FT(0), FT(4))),
+                               Site(KPoint(2, 0), Metric(FT(9), FT(0), FT(1))),
+                               Site(KPoint(0, 2), Metric(FT(1), FT(0), FT(9)))};
+  const AV::Bisector_conic_backend<K> backend;
+  const Traits traits;
+  auto bisector = [&](const Site& u, const Site& v) {
+    std::vector<Traits::X_monotone_curve_2> parts;
+    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> pieces;
+    backend.clip_to_box(CGAL::Anisotropic_voronoi_traits_2<K>::Construct_bisector_coefficients_2()(u, v),
+                        K::Iso_rectangle_2(KPoint(-1, -1), KPoint(3, 3)), std::back_inserter(pieces));
+    for (const auto& p : pieces)
+      if (const auto* c = boost::get<Traits::X_monotone_curve_2>(&p)) parts.push_back(*c);
+    return parts;
+  };
+  int overlaps = 0;
+  for (const auto& a : bisector(s[0], s[1]))
+    for (const auto& b : bisector(s[2], s[3])) {
+      std::vector<boost::variant<std::pair<Traits::Point_2, Traits::Multiplicity>, Traits::X_monotone_curve_2>> r;
+      traits.intersect_2_object()(a, b, std::back_inserter(r));
+      for (const auto& x : r) overlaps += boost::get<Traits::X_monotone_curve_2>(&x) != nullptr;
+    }
+  EXPECT_EQ(overlaps, 1); // the mirror, from (-1, -1) to (3, 3)
+  CGAL::Loose_anisotropic_voronoi_diagram_2<K> d(K::Iso_rectangle_2(KPoint(-1, -1), KPoint(3, 3)));
+  for (const Site& x : s) d.insert(x);
+  int ties = 0;
+  for (int i = 0; i <= 256; ++i)
+    for (int j = 0; j <= 256; j += 4) {
+      const KPoint p(FT(i, 64) - 1, FT(j, 64) - 1);
+      if (p.x() + p.y() >= 2) continue;
+      const std::vector<std::size_t> o = brute_force_owners(s, p);
+      ASSERT_EQ(d.locate(p), o) << p;
+      ties += o.size() > 1;
+    }
+  EXPECT_GT(ties, 20);
+  EXPECT_EQ(d.locate(KPoint(FT(1, 2), FT(1, 2))), (std::vector<std::size_t>{0, 1}));
 }
 
 TEST(BisectorConicDiagram, DegenerateConfigurations) {

@@ -2,6 +2,7 @@
 // signs for its functors, and, for whole diagrams, the default algebraic backend and exact
 // brute-force nearest-site sampling.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
 
@@ -24,7 +25,7 @@ typedef Backend::Point_2 CPoint;
 typedef Backend::X_monotone_curve_2 Arc;
 typedef Backend::Conic_coefficients Conic;
 typedef CORE::Expr Expr;
-typedef CGAL::Anisotropic_voronoi_diagram_2<K> Algebraic_diagram;
+typedef CGAL::Anisotropic_voronoi_diagram_2<K, CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>> Algebraic_diagram;
 typedef CGAL::Anisotropic_voronoi_diagram_2<K, Backend> Conic_diagram;
 typedef Algebraic_diagram::Site_2 Site;
 typedef Algebraic_diagram::Metric_2 Metric;

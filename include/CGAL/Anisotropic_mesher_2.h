@@ -55,7 +55,7 @@ struct Null_mesher_visitor {
 /*!
  * \ingroup PkgAnisotropicVoronoi2Ref
  * Voronoi refinement of a PSLG X under a metric field (Section 9), on a loose anisotropic
- * Voronoi diagram that starts as the true diagram of the vertices of X.
+ * Voronoi diagram that starts as the loose diagram of the vertices of X, inserted in order.
  *
  * Edge level: a subsegment ab is encroached when a site w other than a and b is strictly
  * closer (as each measures) than a and b to some point of ab; it is split at its anisotropic
@@ -120,9 +120,12 @@ public:
       sites.emplace_back(p, traits_.diagram_metric(size_metric_.back()));
       approx_.push_back(traits_.approximate_site_2_object()(sites.back()));
     }
-    const Anisotropic_voronoi_diagram_2<Kernel, typename Traits::Backend> start(
-      sites.begin(), sites.end(), Diagram::default_box(sites));
-    diagram_ = std::make_unique<Diagram>(start);
+    // Section 9: "The algorithm works equally well whether D is a true anisotropic Voronoi
+    // diagram or a loose" one. A loose diagram of the box, with the vertices inserted in
+    // order: lower_envelope_3 (CGAL 5.5) fails a precondition when bisectors share a line, as
+    // those of mirror-image vertices share the mirror.
+    diagram_ = std::make_unique<Diagram>(Diagram::default_box(sites));
+    for (const Site_2& s : sites) diagram_->insert(s);
     report_.input_vertices = sites.size();
     report_.sites = sites.size();
     for (std::size_t i = 0; i < X_.vertices.size(); ++i)

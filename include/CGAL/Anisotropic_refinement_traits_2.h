@@ -24,7 +24,7 @@ namespace CGAL {
  * angles (see diagram_metric() for its rounding).
  */
 template <class MetricField,
-          class Backend_ = Anisotropic_Voronoi_2::Algebraic_segment_backend<typename MetricField::Kernel>>
+          class Backend_ = Anisotropic_Voronoi_2::Bisector_conic_backend<typename MetricField::Kernel>>
 class Anisotropic_refinement_traits_2 : public Anisotropic_voronoi_traits_2<typename MetricField::Kernel> {
 public:
   typedef typename MetricField::Kernel Kernel;

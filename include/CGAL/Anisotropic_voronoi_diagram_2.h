@@ -2,7 +2,7 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_DIAGRAM_2_H
 #define CGAL_ANISOTROPIC_VORONOI_DIAGRAM_2_H
 
-#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Voronoi_diagram_base_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/cell_bounds.h>
 
@@ -22,11 +22,12 @@ namespace CGAL {
  * that own them. The queries are those of `Anisotropic_Voronoi_2::Voronoi_diagram_base_2`.
  *
  * `Backend` (a model of `AnisotropicVoronoiBackend_2`) chooses the arrangement traits:
- * `Anisotropic_Voronoi_2::Algebraic_segment_backend` (default) or
- * `Anisotropic_Voronoi_2::Conic_backend`.
+ * `Anisotropic_Voronoi_2::Bisector_conic_backend` (the default, on our own traits),
+ * `Anisotropic_Voronoi_2::Algebraic_segment_backend` or `Anisotropic_Voronoi_2::Conic_backend`
+ * (on CGAL's traits; include their headers).
  */
 template <class K = Simple_cartesian<Gmpq>,
-          class Backend = Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>
+          class Backend = Anisotropic_Voronoi_2::Bisector_conic_backend<K>>
 class Anisotropic_voronoi_diagram_2
   : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend> {
   typedef Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend> Base;

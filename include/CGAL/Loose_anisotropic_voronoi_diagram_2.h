@@ -34,7 +34,7 @@ namespace CGAL {
  * diagram `CGAL::Anisotropic_voronoi_diagram_2`, of which a loose diagram can be a copy.
  */
 template <class K = Simple_cartesian<Gmpq>,
-          class Backend = Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>
+          class Backend = Anisotropic_Voronoi_2::Bisector_conic_backend<K>>
 class Loose_anisotropic_voronoi_diagram_2
   : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend,
                                                          Arr_walk_along_line_point_location> {

@@ -18,7 +18,8 @@ A conic is given by its rational coefficients `Conic_coefficients`
 
 A model is default constructible and copyable; the diagram keeps one copy.
 
-\cgalHasModel `CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>` (the default)
+\cgalHasModel `CGAL::Anisotropic_Voronoi_2::Bisector_conic_backend<K>` (the default)
+\cgalHasModel `CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>`
 \cgalHasModel `CGAL::Anisotropic_Voronoi_2::Conic_backend<K>`
 
 \sa `AnisotropicVoronoiTraits_2`
@@ -82,7 +83,7 @@ typedef unspecified_type Curve_or_point;
 
 /*!
 A short name of the backend, as the `avd` tool accepts it after `--backend`
-(`"algebraic"`, `"conic"`).
+(`"bisector"`, `"algebraic"`, `"conic"`).
 */
 static const char* name();
 

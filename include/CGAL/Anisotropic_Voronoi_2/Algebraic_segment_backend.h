@@ -1,4 +1,4 @@
-// Arrangement backend on Arr_algebraic_segment_traits_2<CORE::BigInt> (the default).
+// Arrangement backend on Arr_algebraic_segment_traits_2<CORE::BigInt>.
 // Model of the concept AnisotropicVoronoiBackend_2.
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_ALGEBRAIC_SEGMENT_BACKEND_H
 #define CGAL_ANISOTROPIC_VORONOI_2_ALGEBRAIC_SEGMENT_BACKEND_H

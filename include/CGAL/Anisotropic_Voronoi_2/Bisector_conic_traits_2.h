@@ -34,8 +34,9 @@ namespace Anisotropic_Voronoi_2 {
  * kernel's `Sign_at_1`), x-coordinates are compared by the kernel. No double is trusted.
  * `Bisector_conic_filter` switches the filter off and counts its failures.
  *
- * Two distinct curves with a common component (a line pair containing another curve) are
- * not supported: `Intersect_2` throws `Backend_error` for them.
+ * A conic that is a pair of rational lines is split into its lines, so that two distinct
+ * supports never share a component; `Intersect_2` throws `Backend_error` if they still do
+ * (it cannot happen with the curves of this package).
  */
 class Bisector_conic_traits_2 {
   typedef internal::bisector_conic::Algebraic_x Algebraic_x;
@@ -384,6 +385,34 @@ private:
     return oi;
   }
 
+  // The lines of c y^2 + y1(x) y + y0(x) (c != 0) when they are rational, that is when its
+  // discriminant is a square (p x + q)^2 of integers: 2c y + y1(x) -+ (p x + q) = 0 (one line
+  // when p = q = 0). Splitting such a conic keeps every support irreducible, so that two
+  // distinct supports never share a component: the bisector of two mirror-image sites
+  // contains the mirror, and so do other bisectors and segments. (Irrational lines are
+  // conjugate: a conic sharing one shares both, and is the same conic.)
+  static std::vector<std::shared_ptr<const Conic_2>> rational_lines(const Conic_2& f) {
+    const Polynomial_1& d = f.disc();
+    Integer D[3] = {Integer(0), Integer(0), Integer(0)};
+    if (!CGAL::is_zero(d))
+      for (int i = 0; i <= d.degree(); ++i) D[i] = d[i];
+    if (CGAL::is_negative(D[0]) || CGAL::is_negative(D[2]) || D[1] * D[1] != 4 * D[0] * D[2] ||
+        !mpz_perfect_square_p(D[0].mpz()) || !mpz_perfect_square_p(D[2].mpz()))
+      return {};
+    Integer p, q;
+    mpz_sqrt(p.mpz(), D[2].mpz());
+    mpz_sqrt(q.mpz(), D[0].mpz());
+    if (CGAL::is_zero(p) ? false : CGAL::is_negative(D[1])) q = -q; // 2 p q = D1
+    const std::array<Integer, 6>& k = f.coefficients(); // b = k[1], c = k[2], e = k[4]
+    std::vector<std::shared_ptr<const Conic_2>> r;
+    for (int s : {1, -1}) {
+      r.push_back(std::make_shared<const Conic_2>(std::array<Integer, 6>{
+          {Integer(0), Integer(0), Integer(0), k[1] - s * p, 2 * k[2], k[4] - s * q}}));
+      if (CGAL::is_zero(p) && CGAL::is_zero(q)) break;
+    }
+    return r;
+  }
+
   template <class OutputIterator>
   static OutputIterator make_x_monotone(const Curve_2& cv, OutputIterator oi) {
     using namespace internal::bisector_conic;
@@ -415,6 +444,11 @@ private:
             {Integer(0), Integer(0), Integer(0), q1.numerator() * (l / q1.denominator()), l,
              q0.numerator() * (l / q0.denominator())}});
       }
+    }
+    if (g->degree_in_y() == 2) { // a pair of rational lines: each on its own
+      const std::vector<std::shared_ptr<const Conic_2>> lines = rational_lines(*g);
+      for (const auto& line : lines) make_x_monotone(Curve_2(line, cv.xmin(), cv.ymin(), cv.xmax(), cv.ymax()), oi);
+      if (!lines.empty()) return oi;
     }
     if (cv.xmin() == cv.xmax()) return oi;
     std::vector<Algebraic_x> base = {x0, x1};
