@@ -87,7 +87,7 @@ public:
 
   private:
     // t and the metrics as intervals around their entries: the filter's input, and (their
-    // midpoints) the doubles of the quality report.
+    // lower ends) the doubles of the quality report.
     struct Approximation {
       std::array<std::array<Interval_nt<false>, 2>, 3> points;
       std::vector<std::array<Interval_nt<false>, 3>> metrics;
