@@ -141,7 +141,7 @@ private:
 
   template <class NT>
   static NT inner(const std::array<NT, 3>& M, const NT& ux, const NT& uy, const NT& vx, const NT& vy) {
-    return M[0] * ux * vx + M[1] * (ux * vy + uy * vx) + M[2] * uy * vy;
+    return Anisotropic_Voronoi_2::internal::metric_inner(M[0], M[1], M[2], ux, uy, vx, vy);
   }
 
   /*!

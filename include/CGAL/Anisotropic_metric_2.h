@@ -12,6 +12,20 @@
 
 namespace CGAL {
 
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+
+/// u^T M v for M given by its entries m11, m12, m22, in any number type: the formula of
+/// Anisotropic_metric_2::inner_product, for the interval filters of the predicates.
+template <class NT>
+NT metric_inner(const NT& m11, const NT& m12, const NT& m22, const NT& ux, const NT& uy, const NT& vx,
+                const NT& vy) {
+  return m11 * ux * vx + m12 * (ux * vy + uy * vx) + m22 * uy * vy;
+}
+
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+
 /*!
  * \ingroup PkgAnisotropicVoronoi2Ref
  * A symmetric positive definite 2x2 metric tensor M = [[m11, m12], [m12, m22]] with exact
@@ -63,7 +77,7 @@ public:
 
   /// u^T M v.
   FT inner_product(const Vector_2& u, const Vector_2& v) const {
-    return m11_ * u.x() * v.x() + m12_ * (u.x() * v.y() + u.y() * v.x()) + m22_ * u.y() * v.y();
+    return Anisotropic_Voronoi_2::internal::metric_inner(m11_, m12_, m22_, u.x(), u.y(), v.x(), v.y());
   }
   FT squared_length(const Vector_2& u) const { return inner_product(u, u); }
   /// d(a,b)^2 = (a-b)^T M (a-b).

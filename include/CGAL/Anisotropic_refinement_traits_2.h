@@ -105,7 +105,7 @@ public:
 
     template <class NT>
     static NT inner(const std::array<NT, 5>& m, const NT& ux, const NT& uy, const NT& vx, const NT& vy) {
-      return m[2] * ux * vx + m[3] * (ux * vy + uy * vx) + m[4] * uy * vy;
+      return Anisotropic_Voronoi_2::internal::metric_inner(m[2], m[3], m[4], ux, uy, vx, vy);
     }
 
     template <class NT>
