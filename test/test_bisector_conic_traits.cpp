@@ -299,6 +299,95 @@ TEST(BisectorConicTraits, ExactOnlyModeGivesTheSameAnswers) {
   AV::Bisector_conic_filter::set_exact_only(false);
 }
 
+// ---- certified roots (interval isolation, exact only on failure) ----
+
+namespace BC = AV::internal::bisector_conic;
+typedef BC::Polynomial_1 Poly;
+
+Poly linear(int a, int b) { return Poly(Z(-b), Z(a)); } // a x - b
+Z power_of_two(unsigned k) {
+  Z z(1);
+  mpz_mul_2exp(z.mpz(), z.mpz(), k);
+  return z;
+}
+
+// Every root the interval path finds in [lo, hi] is a root of the kernel's, in the same order
+// and with the same multiplicity, and no kernel root in [lo, hi] is missing.
+void expect_same_roots(const Poly& p, const Q& lo, const Q& hi) {
+  const BC::Algebraic_x a(lo), b(hi);
+  const auto filtered = BC::real_roots(p, a, b);
+  std::vector<std::pair<BC::Algebraic_x, int>> kernel;
+  for (const auto& r : BC::real_roots(p))
+    if (r.first.exact().compare(lo) != CGAL::SMALLER && r.first.exact().compare(hi) != CGAL::LARGER)
+      kernel.push_back(r);
+  ASSERT_EQ(filtered.size(), kernel.size()) << p;
+  for (std::size_t i = 0; i < kernel.size(); ++i) {
+    EXPECT_EQ(filtered[i].second, kernel[i].second) << p;
+    EXPECT_EQ(BC::compare(filtered[i].first, kernel[i].first), CGAL::EQUAL) << p;
+    EXPECT_EQ(CGAL::Algebraic_kernel_d_1<Z>::Compare_1()(filtered[i].first.exact(),
+                                                          kernel[i].first.exact()),
+              CGAL::EQUAL) << p;
+    EXPECT_EQ(BC::sign_at(p, filtered[i].first), CGAL::ZERO) << p;
+    if (i > 0) EXPECT_EQ(BC::compare(filtered[i - 1].first, filtered[i].first), CGAL::SMALLER);
+  }
+}
+
+TEST(CertifiedRoots, AgreeWithTheKernelOnRandomPolynomials) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> small(-9, 9), positive(1, 9);
+  AV::Bisector_conic_filter::reset_failures();
+  for (int n = 0; n < 300; ++n) {
+    Poly p(Z(1));
+    const int factors = 2 + n % 3;
+    for (int i = 0; i < factors; ++i)
+      p *= (n % 2) ? linear(positive(rng), small(rng)) // rational roots, some repeated
+                   : Poly(Z(small(rng)), Z(small(rng)), Z(positive(rng))); // maybe irrational
+    if (CGAL::is_zero(p) || p.degree() < 2) continue;
+    expect_same_roots(p, Q(-3, 2), Q(3, 2));
+    expect_same_roots(p, Q(small(rng), 7), Q(small(rng), 7) + 2);
+  }
+  // Repeated factors (p(x) = (2x - 1)^2 (x^2 - 2) and the like) defeat the filter.
+  EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
+}
+
+TEST(CertifiedRoots, NearlyDoubleRootsAndRootsAtTheEnds) {
+  AV::Bisector_conic_filter::reset_failures();
+  const Z big = power_of_two(45); // (x - 1/3)(x - 1/3 - 2^-45): roots closer than doubles separate
+  const Poly close = Poly(Z(-1), Z(3)) * Poly(-(big + 3), 3 * big);
+  expect_same_roots(close, Q(0), Q(1));
+  EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
+  // Roots exactly at the ends of the range belong to it (closed range).
+  const Poly ends = linear(1, 0) * linear(2, 1) * linear(1, 1); // 0, 1/2, 1
+  expect_same_roots(ends, Q(0), Q(1));
+  expect_same_roots(ends, Q(1, 2), Q(1, 2));
+  EXPECT_EQ(BC::real_roots(ends, BC::Algebraic_x(Q(0)), BC::Algebraic_x(Q(1))).size(), 3u);
+}
+
+TEST(CertifiedRoots, EqualityWithoutTheKernel) {
+  const Poly two = Poly(Z(-2), Z(0), Z(1)); // sqrt 2 is a root of both p and q
+  const Poly p = two * linear(1, 3), q = two * linear(1, -5);
+  const BC::Algebraic_x lo(Q(1)), hi(Q(2));
+  const auto rp = BC::real_roots(p, lo, hi), rq = BC::real_roots(q, lo, hi);
+  ASSERT_EQ(rp.size(), 1u);
+  ASSERT_EQ(rq.size(), 1u);
+  ASSERT_NE(rp[0].first.certified_polynomial(), nullptr);
+  AV::Bisector_conic_filter::reset_failures();
+  EXPECT_EQ(BC::compare(rp[0].first, rq[0].first), CGAL::EQUAL);        // through gcd(p, q)
+  EXPECT_EQ(BC::sign_at(q * linear(1, 1), rp[0].first), CGAL::ZERO);    // through gcd too
+  EXPECT_EQ(BC::compare(rp[0].first, Q(1414213562, 1000000000)), CGAL::LARGER);
+  EXPECT_EQ(BC::compare(rp[0].first, Q(1414213563, 1000000000)), CGAL::SMALLER);
+  EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u);
+  // A root 2^-60 away from sqrt 2 has an overlapping bracket and no common factor: only the
+  // kernel can order them, and it must.
+  const Z big = power_of_two(60);
+  const Poly near = Poly(-(2 * big + 1), Z(0), big); // x^2 = 2 + 2^-60
+  const auto rn = BC::real_roots(near, lo, hi);
+  ASSERT_EQ(rn.size(), 1u);
+  EXPECT_EQ(BC::compare(rp[0].first, rn[0].first), CGAL::SMALLER);
+  EXPECT_EQ(BC::compare(rn[0].first, rq[0].first), CGAL::LARGER);
+  EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
+}
+
 // ---- whole arrangements and diagrams against the algebraic backend ----
 
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;

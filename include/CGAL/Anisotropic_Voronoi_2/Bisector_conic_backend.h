@@ -152,7 +152,7 @@ public:
     if (CGAL::is_zero(r)) // the line is a component of the support
       return compare_y(cv.y(), on_line, Algebraic_x(internal::bisector_conic::rational_between(
                                             cv.left().x(), cv.right().x()))) == EQUAL;
-    for (const auto& x : internal::bisector_conic::real_roots(r))
+    for (const auto& x : internal::bisector_conic::real_roots(r, cv.left().x(), cv.right().x()))
       if (compare(cv.left().x(), x.first) == SMALLER && compare(x.first, cv.right().x()) == SMALLER &&
           compare_y(cv.y(), on_line, x.first) == EQUAL)
         return true;

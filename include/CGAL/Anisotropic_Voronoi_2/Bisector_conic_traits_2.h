@@ -261,7 +261,8 @@ private:
                                                                              : c2.left().x());
     const Polynomial_1 m = meeting_polynomial(c1, c2);
     if (!CGAL::is_zero(m))
-      for (const auto& r : internal::bisector_conic::real_roots(m)) {
+      for (const auto& r : internal::bisector_conic::real_roots(m, right ? p.x() : limit,
+                                                                right ? limit : p.x())) {
         const Comparison_result to_p = cmp(r.first, p.x());
         if (right && to_p == LARGER && cmp(r.first, limit) == SMALLER) { limit = r.first; break; }
         if (!right && to_p == SMALLER && cmp(r.first, limit) == LARGER) limit = r.first;
@@ -363,9 +364,8 @@ private:
                                                                            : c2.right().x();
     if (cmp(lo, hi) == LARGER) return oi;
     const Conic_2 &f = *c1.support(), &g = *c2.support();
-    for (const auto& r : internal::bisector_conic::real_roots(meeting_polynomial(c1, c2))) {
+    for (const auto& r : internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi)) {
       const Algebraic_x& x = r.first;
-      if (cmp(x, lo) == SMALLER || cmp(x, hi) == LARGER) continue;
       if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x)) &&
           cmp_y(c1.y(), c2.y(), x) != EQUAL)
         continue;
@@ -454,14 +454,14 @@ private:
     std::vector<Algebraic_x> base = {x0, x1};
     auto add_inside = [&](const Polynomial_1& p, std::vector<Algebraic_x>& to) {
       if (CGAL::is_zero(p)) return;
-      for (const auto& r : real_roots(p))
+      for (const auto& r : real_roots(p, x0, x1))
         if (cmp(r.first, x0) == LARGER && cmp(r.first, x1) == SMALLER) to.push_back(r.first);
     };
     const bool two = g->degree_in_y() == 2;
     std::vector<std::pair<Algebraic_x, int>> disc_roots;
     if (two) {
       add_inside(g->disc(), base);
-      if (!CGAL::is_zero(g->disc())) disc_roots = real_roots(g->disc());
+      if (!CGAL::is_zero(g->disc())) disc_roots = real_roots(g->disc(), x0, x1);
     } else {
       add_inside(g->y1(), base); // the pole
     }
@@ -508,8 +508,7 @@ private:
     }
     // Isolated points: double roots of a discriminant negative on both sides.
     for (const auto& r : disc_roots)
-      if (r.second == 2 && CGAL::is_negative(g->disc().lcoeff()) && cmp(r.first, x0) != SMALLER &&
-          cmp(r.first, x1) != LARGER) {
+      if (r.second == 2 && CGAL::is_negative(g->disc().lcoeff())) {
         const Y_formula y(g, 1);
         if (cmp_y(y, bottom, r.first) != SMALLER && cmp_y(y, top, r.first) != LARGER)
           *oi++ = Make_x_monotone_result(Point_2(r.first, y));

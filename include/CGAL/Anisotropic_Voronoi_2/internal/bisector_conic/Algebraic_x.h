@@ -1,6 +1,7 @@
-// Exact x-coordinates: real algebraic numbers of CGAL's univariate algebraic kernel, with a
-// certified double interval, and the sign of an integer polynomial at one of them (interval
-// first, the kernel's exact Sign_at_1 when the interval cannot decide).
+// Exact x-coordinates: roots of integer polynomials isolated in certified double brackets
+// (CGAL's univariate algebraic kernel only when intervals cannot isolate them or a
+// predicate cannot be decided otherwise), comparisons of them, and the sign of an integer
+// polynomial at one of them.
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_ALGEBRAIC_X_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_ALGEBRAIC_X_H
 
@@ -8,7 +9,12 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Algebraic_kernel_d_1.h>
 
+#include <boost/optional.hpp>
+
+#include <cfloat>
 #include <cmath>
+#include <memory>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -21,17 +27,80 @@ typedef CGAL::Algebraic_kernel_d_1<Integer> Algebraic_kernel;
 typedef Algebraic_kernel::Algebraic_real_1 Algebraic_real;
 static_assert(std::is_same<Algebraic_kernel::Bound, Rational>::value, "rational bounds");
 
-/// An exact x with an enclosing double interval.
-struct Algebraic_x {
-  Algebraic_real value;
-  Interval interval;
-  bool rational; // value.low() == value.high() == the number
+/// Interval coefficients (by increasing degree) of p / 2^k, for the k that brings the
+/// largest to [1/2, 1): the same signs as p, and no overflow of doubles for huge integers.
+inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
+  std::vector<Interval> r;
+  if (CGAL::is_zero(p)) return r;
+  long top = 0;
+  for (int i = 0; i <= p.degree(); ++i)
+    if (!CGAL::is_zero(p[i])) top = std::max(top, long(mpz_sizeinbase(p[i].mpz(), 2)));
+  for (int i = 0; i <= p.degree(); ++i) {
+    if (CGAL::is_zero(p[i])) { r.push_back(Interval(0)); continue; }
+    long e;
+    const double d = mpz_get_d_2exp(&e, p[i].mpz()); // truncated: |d| <= |p_i| / 2^e < |d| + ulp
+    const double u = std::nextafter(d, d > 0 ? 1.0 : -1.0);
+    const long s = e - top;
+    if (s < -1000) { r.push_back(Interval(-DBL_MIN, DBL_MIN)); continue; } // below any use
+    r.push_back(Interval(std::ldexp(std::min(d, u), int(s)), std::ldexp(std::max(d, u), int(s))));
+  }
+  return r;
+}
 
-  Algebraic_x() : value(0), interval(0), rational(true) {}
-  explicit Algebraic_x(const Rational& q) : value(q), interval(to_ia(q)), rational(true) {}
-  explicit Algebraic_x(const Algebraic_real& a) : value(a), rational(a.low() == a.high()) {
+/// The sign of p at a double, when the interval evaluation certifies it; ZERO otherwise.
+inline Sign certified_sign(const std::vector<Interval>& p, double x) {
+  const Interval v = evaluate(p, Interval(x));
+  return v.inf() > 0 ? POSITIVE : v.sup() < 0 ? NEGATIVE : ZERO;
+}
+
+/*!
+ * An exact x with an enclosing double interval. Three representations:
+ * - a rational;
+ * - a real algebraic number of CGAL's univariate kernel;
+ * - a certified simple root of an integer polynomial p: the only root of p in a bracket of
+ *   doubles [a, b], where the signs of p at a and b are certified and opposite. Its kernel
+ *   number is built only if an exact fallback asks for it.
+ */
+class Algebraic_x {
+  struct Root {
+    std::shared_ptr<const Polynomial_1> p;
+    Sign sign_at_a;
+    mutable boost::optional<Algebraic_real> exact; // computed on first use, shared by copies
+  };
+
+public:
+  Interval interval;
+  bool rational; // a rational number, held exactly
+
+  Algebraic_x() : interval(0), rational(true), value_(0) {}
+  explicit Algebraic_x(const Rational& q) : interval(to_ia(q)), rational(true), value_(q) {}
+  explicit Algebraic_x(const Algebraic_real& a) : rational(a.low() == a.high()), value_(a) {
     interval = rational ? to_ia(a.low()) : enclose(a);
   }
+  /// The root of p in [a, b]; pre: sign(p(a)) = s_a = -sign(p(b)) != 0, and p' != 0 on [a, b].
+  Algebraic_x(std::shared_ptr<const Polynomial_1> p, double a, double b, Sign s_a)
+    : interval(a, b), rational(false),
+      root_(std::make_shared<const Root>(Root{std::move(p), s_a, boost::none})) {}
+
+  /// The exact number (for a certified root, the kernel's root of p in its bracket).
+  const Algebraic_real& exact() const {
+    if (!root_) return value_;
+    if (!root_->exact) {
+      std::vector<std::pair<Algebraic_real, int>> roots;
+      Algebraic_kernel::Solve_1()(*root_->p, std::back_inserter(roots));
+      const Rational a(interval.inf()), b(interval.sup());
+      for (const auto& z : roots)
+        if (z.first.compare(a) == LARGER && z.first.compare(b) == SMALLER) root_->exact = z.first;
+      CGAL_assertion(bool(root_->exact));
+    }
+    return *root_->exact;
+  }
+  /// pre: rational.
+  Rational rational_value() const { return value_.low(); }
+  /// The polynomial of a certified root, or null.
+  const Polynomial_1* certified_polynomial() const { return root_ ? root_->p.get() : nullptr; }
+  /// The sign of the certified root's polynomial at the bracket's lower end.
+  Sign sign_below() const { return root_->sign_at_a; }
 
 private:
   // A double approximation by plain bisection, certified by interval signs at two nearby
@@ -42,7 +111,7 @@ private:
   // not only certified.
   static Interval enclose(const Algebraic_real& a) {
     const Interval l = to_ia(a.low()), u = to_ia(a.high());
-    const std::vector<Interval> p = to_ia(a.polynomial());
+    const std::vector<Interval> p = scaled_intervals(a.polynomial());
     const Sign sl = a.polynomial().sign_at(a.low());
     std::vector<double> d;
     for (const Interval& c : p) d.push_back(CGAL::to_double(c));
@@ -58,18 +127,68 @@ private:
     for (double rel = 1e-14; rel < 1e-5; rel *= 100) { // wider, if double evaluation was coarse
       const double delta = rel * (std::abs(m) + 1e-300) + 1e-300, a0 = m - delta, a1 = m + delta;
       if (!(a0 > l.sup() && a1 < u.inf())) break;
-      const Interval v0 = evaluate(p, Interval(a0)), v1 = evaluate(p, Interval(a1));
-      const Sign s0 = v0.inf() > 0 ? POSITIVE : v0.sup() < 0 ? NEGATIVE : ZERO;
-      const Sign s1 = v1.inf() > 0 ? POSITIVE : v1.sup() < 0 ? NEGATIVE : ZERO;
-      if (s0 == sl && s1 == -sl) return Interval(a0, a1);
+      if (certified_sign(p, a0) == sl && certified_sign(p, a1) == -sl) return Interval(a0, a1);
     }
     const Rational relative(std::ldexp(1.0, -40)), absolute(std::ldexp(1.0, -62));
     for (int i = 0; i < 200 && a.high() - a.low() > CGAL::abs(a.low()) * relative + absolute; ++i) a.refine();
     return Interval(to_ia(a.low()).inf(), to_ia(a.high()).sup());
   }
+
+  Algebraic_real value_;
+  std::shared_ptr<const Root> root_;
 };
 
-/// Real roots (sorted) of a non-zero polynomial, with their multiplicities.
+/*!
+ * The real roots of p in the double range [lo, hi], each certified simple and alone in a
+ * bracket of doubles with certified opposite signs of p at its ends, in increasing order; or
+ * false when intervals cannot certify that (a multiple root, roots closer than the double
+ * evaluation can separate, a root at an end of the range).
+ */
+inline bool certified_simple_roots(const Polynomial_1& p, double lo, double hi,
+                                   std::vector<std::tuple<double, double, Sign>>& out) {
+  if (CGAL::is_zero(p) || !(lo <= hi)) return false;
+  const std::vector<Interval> v = scaled_intervals(p);
+  std::vector<Interval> dv;
+  for (std::size_t i = 1; i < v.size(); ++i) dv.push_back(double(i) * v[i]);
+  struct Piece { double a, b; Sign sa, sb; };
+  const Sign slo = certified_sign(v, lo), shi = certified_sign(v, hi);
+  if (slo == ZERO || shi == ZERO) return false;
+  std::vector<Piece> todo = {{lo, hi, slo, shi}};
+  for (int budget = 4000; !todo.empty(); --budget) {
+    if (budget == 0) return false;
+    const Piece j = todo.back();
+    todo.pop_back();
+    const Interval range(j.a, j.b);
+    const Interval value = evaluate(v, range);
+    if (value.inf() > 0 || value.sup() < 0) continue;
+    const Interval slope = evaluate(dv, range);
+    if (slope.inf() > 0 || slope.sup() < 0) { // monotone: a root iff the signs differ
+      if (j.sa == j.sb) continue;
+      double a = j.a, b = j.b;
+      for (;;) { // tighten the bracket while the midpoint's sign is certified
+        const double m = 0.5 * a + 0.5 * b;
+        if (!(m > a && m < b)) break;
+        const Sign s = certified_sign(v, m);
+        if (s == ZERO) break;
+        (s == j.sa ? a : b) = m;
+      }
+      out.emplace_back(a, b, j.sa);
+      continue;
+    }
+    double m = 0;
+    Sign sm = ZERO;
+    for (double t : {0.5, 0.4375, 0.5625, 0.375, 0.625}) { // a split point of certified sign
+      m = j.a + t * (j.b - j.a);
+      if (m > j.a && m < j.b && (sm = certified_sign(v, m)) != ZERO) break;
+    }
+    if (sm == ZERO) return false;
+    todo.push_back({m, j.b, sm, j.sb}); // the left half is taken first: roots come in order
+    todo.push_back({j.a, m, j.sa, sm});
+  }
+  return true;
+}
+
+/// Real roots (sorted) of a non-zero polynomial, with their multiplicities: the kernel's.
 inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p) {
   std::vector<std::pair<Algebraic_x, int>> r;
   CGAL_precondition(!CGAL::is_zero(p));
@@ -84,15 +203,72 @@ inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p
   return r;
 }
 
-/// Exact comparison, interval first.
+Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b);
+
+/*!
+ * The real roots r of a non-zero polynomial with lo <= r <= hi (sorted, with their
+ * multiplicities). The interval path isolates them as certified simple roots in doubles,
+ * slightly beyond the range so that a root at an end is isolated too; only when that fails
+ * does the kernel solve p exactly.
+ */
+inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p,
+                                                           const Algebraic_x& lo,
+                                                           const Algebraic_x& hi) {
+  std::vector<std::pair<Algebraic_x, int>> r;
+  CGAL_precondition(!CGAL::is_zero(p));
+  if (p.degree() == 0) return r;
+  std::vector<std::tuple<double, double, Sign>> brackets;
+  const double a = lo.interval.inf(), b = hi.interval.sup();
+  const double margin = 1e-9 * (std::abs(a) + std::abs(b)) + 1e-300;
+  if (p.degree() > 1 && !Bisector_conic_filter::exact_only() &&
+      certified_simple_roots(p, a - margin, b + margin, brackets)) {
+    const auto shared = std::make_shared<const Polynomial_1>(p);
+    for (const auto& k : brackets) {
+      const Algebraic_x x(shared, std::get<0>(k), std::get<1>(k), std::get<2>(k));
+      if (compare(x, lo) != SMALLER && compare(x, hi) != LARGER) r.emplace_back(x, 1);
+    }
+    return r;
+  }
+  if (p.degree() > 1) Bisector_conic_filter::count_failure();
+  for (const auto& z : real_roots(p))
+    if (compare(z.first, lo) != SMALLER && compare(z.first, hi) != LARGER) r.push_back(z);
+  return r;
+}
+
+/*!
+ * Exact comparison, interval first. Two certified roots with overlapping brackets are
+ * equal iff a common factor of their polynomials (the polynomial itself when they share
+ * it) changes sign on the overlap, since each bracket holds one simple root; a certified
+ * root and a rational compare through the sign of the polynomial at the rational.
+ */
 inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
   if (!Bisector_conic_filter::exact_only()) {
     if (a.interval.sup() < b.interval.inf()) return SMALLER;
     if (a.interval.inf() > b.interval.sup()) return LARGER;
   }
-  if (a.rational && b.rational) return CGAL::compare(a.value.low(), b.value.low());
+  if (a.rational && b.rational) return CGAL::compare(a.rational_value(), b.rational_value());
+  const Polynomial_1 *pa = a.certified_polynomial(), *pb = b.certified_polynomial();
+  if (pa && b.rational) { // a's bracket meets b: where is b in it?
+    const Rational& q = b.rational_value();
+    if (q <= Rational(a.interval.inf())) return LARGER;
+    if (q >= Rational(a.interval.sup())) return SMALLER;
+    const Sign s = CGAL::sign(evaluate(*pa, q));
+    return s == ZERO ? EQUAL : s == a.sign_below() ? LARGER : SMALLER;
+  }
+  if (a.rational && pb) return Comparison_result(-compare(b, a));
+  if (pa && pb) {
+    const Rational c0(std::max(a.interval.inf(), b.interval.inf())),
+        c1(std::min(a.interval.sup(), b.interval.sup()));
+    const Polynomial_1 g = (pa == pb || *pa == *pb)
+                               ? *pa
+                               : typename Polynomial_traits_d<Polynomial_1>::Gcd_up_to_constant_factor()(*pa, *pb);
+    if (g.degree() > 0) {
+      const Sign s0 = CGAL::sign(evaluate(g, c0)), s1 = CGAL::sign(evaluate(g, c1));
+      if (s0 != ZERO && s1 != ZERO && s0 != s1) return EQUAL;
+    }
+  }
   Bisector_conic_filter::count_failure();
-  return Algebraic_kernel::Compare_1()(a.value, b.value);
+  return Algebraic_kernel::Compare_1()(a.exact(), b.exact());
 }
 inline Comparison_result compare(const Algebraic_x& a, const Rational& q) {
   return compare(a, Algebraic_x(q));
@@ -106,25 +282,34 @@ inline Rational rational_between(const Algebraic_x& a, const Algebraic_x& b) {
     if (m > a.interval.sup() && m < b.interval.inf()) return Rational(m);
   }
   // The kernel's Bound_between needs MPFI; refining the isolating intervals is enough.
-  while (!(a.value.high() < b.value.low())) {
-    if (a.value.high() - a.value.low() > b.value.high() - b.value.low()) a.value.refine();
-    else b.value.refine();
+  const Algebraic_real &x = a.exact(), &y = b.exact();
+  while (!(x.high() < y.low())) {
+    if (x.high() - x.low() > y.high() - y.low()) x.refine();
+    else y.refine();
   }
-  return (a.value.high() + b.value.low()) / 2;
+  return (x.high() + y.low()) / 2;
 }
 
-/// Exact sign of p at x, interval first.
+/// Exact sign of p at x, interval first. At a certified root of q, p vanishes iff
+/// gcd(p, q) changes sign on the bracket.
 inline Sign sign_at(const Polynomial_1& p, const Algebraic_x& x) {
   if (CGAL::is_zero(p)) return ZERO;
   if (p.degree() == 0) return CGAL::sign(p[0]);
-  if (x.rational) return CGAL::sign(evaluate(p, x.value.low()));
+  if (x.rational) return CGAL::sign(evaluate(p, x.rational_value()));
   if (!Bisector_conic_filter::exact_only()) {
-    const Interval v = evaluate(to_ia(p), x.interval);
+    const Interval v = evaluate(scaled_intervals(p), x.interval);
     if (v.inf() > 0) return POSITIVE;
     if (v.sup() < 0) return NEGATIVE;
   }
+  if (const Polynomial_1* q = x.certified_polynomial()) {
+    const Polynomial_1 g = typename Polynomial_traits_d<Polynomial_1>::Gcd_up_to_constant_factor()(p, *q);
+    if (g.degree() > 0 && CGAL::sign(evaluate(g, Rational(x.interval.inf()))) ==
+                              -CGAL::sign(evaluate(g, Rational(x.interval.sup()))) &&
+        CGAL::sign(evaluate(g, Rational(x.interval.inf()))) != ZERO)
+      return ZERO;
+  }
   Bisector_conic_filter::count_failure();
-  return Algebraic_kernel::Sign_at_1()(p, x.value);
+  return Algebraic_kernel::Sign_at_1()(p, x.exact());
 }
 
 } // namespace bisector_conic

@@ -31,7 +31,7 @@ public:
   /// The point (x, y(x)). A graph y = -y0/y1 at a rational x gives a rational point.
   Point_2(const Algebraic_x& x, const Y_formula& y) {
     if (x.rational && !y.is_constant() && y.branch() == 0) {
-      const Rational xq = x.value.low();
+      const Rational xq = x.rational_value();
       const Rational yq = -evaluate(y.conic()->y0(), xq) / evaluate(y.conic()->y1(), xq);
       rep_ = std::make_shared<const Rep>(Rep{x, Y_formula(yq), to_ia(yq)});
     } else {
