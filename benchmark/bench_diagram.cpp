@@ -7,7 +7,8 @@
 // site_sets.h), the diagram is computed in the unit square.
 // Prints one line per N: input, n, backend, seconds, V, E, F, orphans; for loose also the mean
 // time of the last tenth of the insertions (into a diagram of 0.9n-n sites), and the faces
-// searched and bisectors inserted per insertion.
+// searched and bisectors inserted per insertion. The filter failures are those of the
+// bisector backend (its decisions left to the exact path).
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
@@ -33,7 +34,8 @@ void print(const std::string& input, const std::string& order, const std::string
   std::cout << input << " " << order << " " << method << " n=" << d.sites().size() << " " << name
             << " " << sec << " s  V " << d.arrangement().number_of_vertices() << " E "
             << d.arrangement().number_of_edges() << " F " << d.arrangement().number_of_faces()
-            << " orphans " << d.orphans().size();
+            << " orphans " << d.orphans().size() << "  filter failures "
+            << CGAL::Anisotropic_Voronoi_2::Bisector_conic_filter::failures();
 }
 
 template <class Backend>
@@ -43,6 +45,7 @@ void run(const std::string& input, const std::string& order, const std::string& 
   std::vector<CGAL::Anisotropic_site_2<K>> s =
       input == "mesh" ? AV::jittered_grid_sites<K>(n, 1) : AV::random_sites<K>(n, 1, 100.0);
   if (order != "file") AV::reorder_sites<K>(s, order == "morton", 1);
+  AV::Bisector_conic_filter::reset_failures();
   const K::Iso_rectangle_2 unit(K::Point_2(0, 0), K::Point_2(1, 1));
   const auto t0 = Clock::now();
   if (method == "loose") {

@@ -143,6 +143,7 @@ void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_
   const AV::Pslg_2<K> X = read_domain(dir, c.domain);
   const Field field = AV::make_metric_field<K>(c.metric);
   const Criteria criteria(c.min_angle, c.max_radius);
+  AV::Bisector_conic_filter::reset_failures();
   const Clock::time_point t0 = Clock::now();
   Mesher mesher(X, Traits(field), criteria, max_sites);
   mesher.refine_mesh(Progress{arg});
@@ -159,6 +160,8 @@ void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_
     complete += ", " + std::to_string(r.forced_triangles.size()) + " forced by input";
   print_row("Anisotropic_mesher_2 " + fixed(c.min_angle, 1) + "°", c.domain, c.metric,
             c.max_radius, r.sites, m.triangles.size(), seconds, q, complete);
+  std::cerr << arg << ": " << AV::Bisector_conic_filter::failures()
+            << " filter failures in the bisector conic traits" << std::endl;
 }
 
 void run_mesh2(const std::string& dir, const std::string& domain, double R) {

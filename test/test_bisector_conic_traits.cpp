@@ -328,7 +328,9 @@ void expect_same_roots(const Poly& p, const Q& lo, const Q& hi) {
                                                           kernel[i].first.exact()),
               CGAL::EQUAL) << p;
     EXPECT_EQ(BC::sign_at(p, filtered[i].first), CGAL::ZERO) << p;
-    if (i > 0) EXPECT_EQ(BC::compare(filtered[i - 1].first, filtered[i].first), CGAL::SMALLER);
+    if (i > 0) {
+      EXPECT_EQ(BC::compare(filtered[i - 1].first, filtered[i].first), CGAL::SMALLER);
+    }
   }
 }
 

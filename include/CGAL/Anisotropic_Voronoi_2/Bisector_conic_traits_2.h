@@ -364,7 +364,13 @@ private:
                                                                            : c2.right().x();
     if (cmp(lo, hi) == LARGER) return oi;
     const Conic_2 &f = *c1.support(), &g = *c2.support();
-    for (const auto& r : internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi)) {
+    // The resultant in intervals first; exactly only if that cannot isolate its roots.
+    std::vector<std::pair<Algebraic_x, int>> roots;
+    auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
+    if (!internal::bisector_conic::certified_roots(
+            internal::bisector_conic::resultant_y_interval(f, g), lo, hi, make, roots))
+      roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
+    for (const auto& r : roots) {
       const Algebraic_x& x = r.first;
       if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x)) &&
           cmp_y(c1.y(), c2.y(), x) != EQUAL)

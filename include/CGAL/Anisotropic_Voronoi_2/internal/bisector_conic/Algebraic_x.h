@@ -35,16 +35,26 @@ inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
   long top = 0;
   for (int i = 0; i <= p.degree(); ++i)
     if (!CGAL::is_zero(p[i])) top = std::max(top, long(mpz_sizeinbase(p[i].mpz(), 2)));
-  for (int i = 0; i <= p.degree(); ++i) {
-    if (CGAL::is_zero(p[i])) { r.push_back(Interval(0)); continue; }
-    long e;
-    const double d = mpz_get_d_2exp(&e, p[i].mpz()); // truncated: |d| <= |p_i| / 2^e < |d| + ulp
-    const double u = std::nextafter(d, d > 0 ? 1.0 : -1.0);
-    const long s = e - top;
-    if (s < -1000) { r.push_back(Interval(-DBL_MIN, DBL_MIN)); continue; } // below any use
-    r.push_back(Interval(std::ldexp(std::min(d, u), int(s)), std::ldexp(std::max(d, u), int(s))));
-  }
+  for (int i = 0; i <= p.degree(); ++i) r.push_back(scaled_interval(p[i], top));
   return r;
+}
+
+/// A gcd of two non-zero integer polynomials, up to a constant factor, by the primitive
+/// pseudo-remainder sequence: at our degrees (at most 8) several times faster than CGAL's
+/// modular gcd, whose set-up per prime dominates there.
+inline Polynomial_1 common_factor(Polynomial_1 a, Polynomial_1 b) {
+  CGAL_precondition(!CGAL::is_zero(a) && !CGAL::is_zero(b));
+  if (a.degree() < b.degree()) std::swap(a, b);
+  while (b.degree() > 0) {
+    Polynomial_1 q, r;
+    Integer d;
+    Polynomial_1::pseudo_division(a, b, q, r, d);
+    if (CGAL::is_zero(r)) return b;
+    a = b;
+    r.scalar_div(r.content());
+    b = r;
+  }
+  return Polynomial_1(Integer(1));
 }
 
 /// The sign of p at a double, when the interval evaluation certifies it; ZERO otherwise.
@@ -63,7 +73,8 @@ inline Sign certified_sign(const std::vector<Interval>& p, double x) {
  */
 class Algebraic_x {
   struct Root {
-    std::shared_ptr<const Polynomial_1> p;
+    mutable std::shared_ptr<const Polynomial_1> p; // null until asked for: resultant_y(*f, *g)
+    std::shared_ptr<const Conic_2> f, g;
     Sign sign_at_a;
     mutable boost::optional<Algebraic_real> exact; // computed on first use, shared by copies
   };
@@ -80,14 +91,19 @@ public:
   /// The root of p in [a, b]; pre: sign(p(a)) = s_a = -sign(p(b)) != 0, and p' != 0 on [a, b].
   Algebraic_x(std::shared_ptr<const Polynomial_1> p, double a, double b, Sign s_a)
     : interval(a, b), rational(false),
-      root_(std::make_shared<const Root>(Root{std::move(p), s_a, boost::none})) {}
+      root_(std::make_shared<const Root>(Root{std::move(p), nullptr, nullptr, s_a, boost::none})) {}
+  /// The same, for p = resultant_y(*f, *g), computed only if asked for.
+  Algebraic_x(std::shared_ptr<const Conic_2> f, std::shared_ptr<const Conic_2> g, double a,
+              double b, Sign s_a)
+    : interval(a, b), rational(false),
+      root_(std::make_shared<const Root>(Root{nullptr, std::move(f), std::move(g), s_a, boost::none})) {}
 
   /// The exact number (for a certified root, the kernel's root of p in its bracket).
   const Algebraic_real& exact() const {
     if (!root_) return value_;
     if (!root_->exact) {
       std::vector<std::pair<Algebraic_real, int>> roots;
-      Algebraic_kernel::Solve_1()(*root_->p, std::back_inserter(roots));
+      Algebraic_kernel::Solve_1()(*certified_polynomial(), std::back_inserter(roots));
       const Rational a(interval.inf()), b(interval.sup());
       for (const auto& z : roots)
         if (z.first.compare(a) == LARGER && z.first.compare(b) == SMALLER) root_->exact = z.first;
@@ -98,7 +114,23 @@ public:
   /// pre: rational.
   Rational rational_value() const { return value_.low(); }
   /// The polynomial of a certified root, or null.
-  const Polynomial_1* certified_polynomial() const { return root_ ? root_->p.get() : nullptr; }
+  const Polynomial_1* certified_polynomial() const {
+    if (!root_) return nullptr;
+    if (!root_->p) root_->p = std::make_shared<const Polynomial_1>(resultant_y(*root_->f, *root_->g));
+    return root_->p.get();
+  }
+  /// Both certified roots of one polynomial (the same, or the resultant of the same curves).
+  bool same_polynomial(const Algebraic_x& o) const {
+    if (!root_ || !o.root_) return false;
+    const Root &a = *root_, &b = *o.root_;
+    if (a.p && a.p == b.p) return true;
+    auto same = [](const std::shared_ptr<const Conic_2>& u, const std::shared_ptr<const Conic_2>& v) {
+      return u == v || *u == *v;
+    };
+    if (a.f && b.f && ((same(a.f, b.f) && same(a.g, b.g)) || (same(a.f, b.g) && same(a.g, b.f))))
+      return true;
+    return *certified_polynomial() == *o.certified_polynomial();
+  }
   /// The sign of the certified root's polynomial at the bracket's lower end.
   Sign sign_below() const { return root_->sign_at_a; }
 
@@ -138,16 +170,45 @@ private:
   std::shared_ptr<const Root> root_;
 };
 
+// The simple root of v in [a, b] (v(a) of sign sa, v(b) of the other, v' of one sign):
+// Newton's iteration in doubles, then a bracket of a few ulps around its result certified by
+// interval signs. False if that fails (bisection must do).
+inline bool newton_bracket(const std::vector<Interval>& v, const std::vector<Interval>& dv,
+                           double a, double b, Sign sa,
+                           std::vector<std::tuple<double, double, Sign>>& out) {
+  auto horner = [](const std::vector<Interval>& p, double x) {
+    double r = 0;
+    for (auto it = p.rbegin(); it != p.rend(); ++it) r = r * x + CGAL::to_double(*it);
+    return r;
+  };
+  double r = 0.5 * a + 0.5 * b;
+  for (int i = 0; i < 12; ++i) {
+    const double step = horner(v, r) / horner(dv, r), next = r - step;
+    if (!(next > a && next < b)) break;
+    r = next;
+    if (std::abs(step) <= 1e-15 * std::abs(r)) break;
+  }
+  for (double rel = 4e-16; rel < 1e-10; rel *= 16) {
+    const double delta = rel * std::abs(r) + 1e-300;
+    const double a0 = std::max(a, r - delta), a1 = std::min(b, r + delta);
+    if (!(a0 < a1)) continue;
+    if ((a0 == a || certified_sign(v, a0) == sa) && (a1 == b || certified_sign(v, a1) == -sa)) {
+      out.emplace_back(a0, a1, sa);
+      return true;
+    }
+  }
+  return false;
+}
+
 /*!
  * The real roots of p in the double range [lo, hi], each certified simple and alone in a
  * bracket of doubles with certified opposite signs of p at its ends, in increasing order; or
  * false when intervals cannot certify that (a multiple root, roots closer than the double
  * evaluation can separate, a root at an end of the range).
  */
-inline bool certified_simple_roots(const Polynomial_1& p, double lo, double hi,
+inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, double hi,
                                    std::vector<std::tuple<double, double, Sign>>& out) {
-  if (CGAL::is_zero(p) || !(lo <= hi)) return false;
-  const std::vector<Interval> v = scaled_intervals(p);
+  if (v.size() < 2 || !(lo <= hi)) return false;
   std::vector<Interval> dv;
   for (std::size_t i = 1; i < v.size(); ++i) dv.push_back(double(i) * v[i]);
   struct Piece { double a, b; Sign sa, sb; };
@@ -164,6 +225,7 @@ inline bool certified_simple_roots(const Polynomial_1& p, double lo, double hi,
     const Interval slope = evaluate(dv, range);
     if (slope.inf() > 0 || slope.sup() < 0) { // monotone: a root iff the signs differ
       if (j.sa == j.sb) continue;
+      if (newton_bracket(v, dv, j.a, j.b, j.sa, out)) continue;
       double a = j.a, b = j.b;
       for (;;) { // tighten the bracket while the midpoint's sign is certified
         const double m = 0.5 * a + 0.5 * b;
@@ -205,6 +267,24 @@ inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p
 
 Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b);
 
+/// The certified simple roots r with lo <= r <= hi of a polynomial enclosed by v (isolated
+/// slightly beyond the range, so that a root at an end is isolated too), each made by
+/// make(a, b, sign below); false if intervals cannot certify them.
+template <class Make>
+bool certified_roots(const std::vector<Interval>& v, const Algebraic_x& lo, const Algebraic_x& hi,
+                     Make make, std::vector<std::pair<Algebraic_x, int>>& r) {
+  if (Bisector_conic_filter::exact_only()) return false;
+  std::vector<std::tuple<double, double, Sign>> brackets;
+  const double a = lo.interval.inf(), b = hi.interval.sup();
+  const double margin = 1e-9 * (std::abs(a) + std::abs(b)) + 1e-300;
+  if (!certified_simple_roots(v, a - margin, b + margin, brackets)) return false;
+  for (const auto& k : brackets) {
+    const Algebraic_x x = make(std::get<0>(k), std::get<1>(k), std::get<2>(k));
+    if (compare(x, lo) != SMALLER && compare(x, hi) != LARGER) r.emplace_back(x, 1);
+  }
+  return true;
+}
+
 /*!
  * The real roots r of a non-zero polynomial with lo <= r <= hi (sorted, with their
  * multiplicities). The interval path isolates them as certified simple roots in doubles,
@@ -217,19 +297,12 @@ inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p
   std::vector<std::pair<Algebraic_x, int>> r;
   CGAL_precondition(!CGAL::is_zero(p));
   if (p.degree() == 0) return r;
-  std::vector<std::tuple<double, double, Sign>> brackets;
-  const double a = lo.interval.inf(), b = hi.interval.sup();
-  const double margin = 1e-9 * (std::abs(a) + std::abs(b)) + 1e-300;
-  if (p.degree() > 1 && !Bisector_conic_filter::exact_only() &&
-      certified_simple_roots(p, a - margin, b + margin, brackets)) {
+  if (p.degree() > 1) {
     const auto shared = std::make_shared<const Polynomial_1>(p);
-    for (const auto& k : brackets) {
-      const Algebraic_x x(shared, std::get<0>(k), std::get<1>(k), std::get<2>(k));
-      if (compare(x, lo) != SMALLER && compare(x, hi) != LARGER) r.emplace_back(x, 1);
-    }
-    return r;
+    auto make = [&shared](double a, double b, Sign s) { return Algebraic_x(shared, a, b, s); };
+    if (certified_roots(scaled_intervals(p), lo, hi, make, r)) return r;
+    Bisector_conic_filter::count_failure();
   }
-  if (p.degree() > 1) Bisector_conic_filter::count_failure();
   for (const auto& z : real_roots(p))
     if (compare(z.first, lo) != SMALLER && compare(z.first, hi) != LARGER) r.push_back(z);
   return r;
@@ -259,9 +332,7 @@ inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
   if (pa && pb) {
     const Rational c0(std::max(a.interval.inf(), b.interval.inf())),
         c1(std::min(a.interval.sup(), b.interval.sup()));
-    const Polynomial_1 g = (pa == pb || *pa == *pb)
-                               ? *pa
-                               : typename Polynomial_traits_d<Polynomial_1>::Gcd_up_to_constant_factor()(*pa, *pb);
+    const Polynomial_1 g = a.same_polynomial(b) ? *pa : common_factor(*pa, *pb);
     if (g.degree() > 0) {
       const Sign s0 = CGAL::sign(evaluate(g, c0)), s1 = CGAL::sign(evaluate(g, c1));
       if (s0 != ZERO && s1 != ZERO && s0 != s1) return EQUAL;
@@ -302,7 +373,7 @@ inline Sign sign_at(const Polynomial_1& p, const Algebraic_x& x) {
     if (v.sup() < 0) return NEGATIVE;
   }
   if (const Polynomial_1* q = x.certified_polynomial()) {
-    const Polynomial_1 g = typename Polynomial_traits_d<Polynomial_1>::Gcd_up_to_constant_factor()(p, *q);
+    const Polynomial_1 g = common_factor(p, *q);
     if (g.degree() > 0 && CGAL::sign(evaluate(g, Rational(x.interval.inf()))) ==
                               -CGAL::sign(evaluate(g, Rational(x.interval.sup()))) &&
         CGAL::sign(evaluate(g, Rational(x.interval.inf()))) != ZERO)

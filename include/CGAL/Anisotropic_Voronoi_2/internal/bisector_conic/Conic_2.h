@@ -8,7 +8,11 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Polynomial.h>
 
+#include <algorithm>
 #include <array>
+#include <cfloat>
+#include <cmath>
+#include <initializer_list>
 #include <vector>
 
 namespace CGAL {
@@ -23,6 +27,45 @@ typedef Interval_nt<> Interval;
 
 inline Interval to_ia(const Integer& z) { return Interval(CGAL::to_interval(z)); }
 inline Interval to_ia(const Rational& q) { return Interval(CGAL::to_interval(q)); }
+
+/// An enclosure of z / 2^(top - 1) for top >= the bit length of z: huge integers do not
+/// overflow doubles.
+inline Interval scaled_interval(const Integer& z, long top) {
+  if (CGAL::is_zero(z)) return Interval(0);
+  long e;
+  const double d = mpz_get_d_2exp(&e, z.mpz()); // truncated: |d| <= |z| / 2^e < |d| + ulp
+  const double u = std::nextafter(d, d > 0 ? 1.0 : -1.0);
+  const long s = e - top + 1;
+  if (s < -1000) return Interval(-DBL_MIN, DBL_MIN); // far below the largest: never decisive
+  return Interval(std::ldexp(std::min(d, u), int(s)), std::ldexp(std::max(d, u), int(s)));
+}
+
+/// An interval polynomial (coefficients by increasing degree), with the ring operations the
+/// resultant formula needs: it encloses the polynomial computed from any coefficients inside.
+struct Interval_polynomial : std::vector<Interval> {
+  Interval_polynomial() = default;
+  Interval_polynomial(std::initializer_list<Interval> c) : std::vector<Interval>(c) {}
+  explicit Interval_polynomial(std::size_t n) : std::vector<Interval>(n, Interval(0)) {}
+  friend Interval_polynomial operator*(const Interval_polynomial& a, const Interval_polynomial& b) {
+    if (a.empty() || b.empty()) return {};
+    Interval_polynomial r(a.size() + b.size() - 1);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+    return r;
+  }
+  friend Interval_polynomial operator-(const Interval_polynomial& a, const Interval_polynomial& b) {
+    Interval_polynomial r(std::max(a.size(), b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+    for (std::size_t i = 0; i < b.size(); ++i) r[i] -= b[i];
+    return r;
+  }
+  friend Interval_polynomial operator+(const Interval_polynomial& a, const Interval_polynomial& b) {
+    Interval_polynomial r(std::max(a.size(), b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+    for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
+    return r;
+  }
+};
 
 /// Interval Horner evaluation (coefficients by increasing degree).
 inline Interval evaluate(const std::vector<Interval>& p, const Interval& x) {
@@ -62,11 +105,17 @@ public:
     y1_ = Polynomial_1(e, b);
     y0_ = Polynomial_1(f, d, a);
     disc_ = y1_ * y1_ - Polynomial_1(4 * c) * y0_;
-    for (int i = 0; i < 6; ++i) ik_[i] = to_ia(k_[i]);
+    // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
+    // and no overflow of doubles for huge coefficients).
+    long top = 0;
+    for (const Integer& z : k_)
+      if (!CGAL::is_zero(z)) top = std::max(top, long(mpz_sizeinbase(z.mpz(), 2)));
+    for (int i = 0; i < 6; ++i) ik_[i] = scaled_interval(k_[i], top);
   }
 
   const std::array<Integer, 6>& coefficients() const { return k_; }
   const Integer& operator[](int i) const { return k_[i]; }
+  /// An enclosure of coefficient i / 2^k, for one k >= 0 common to the six.
   const Interval& interval(int i) const { return ik_[i]; }
   bool operator==(const Conic_2& o) const { return k_ == o.k_; }
   bool operator!=(const Conic_2& o) const { return !(*this == o); }
@@ -91,6 +140,10 @@ public:
   Interval value(const Interval& x, const Interval& y) const {
     return (ik_[2] * y + y1(x)) * y + y0(x);
   }
+  /// The interval polynomials c, y1 and y0 (scaled as interval()).
+  Interval_polynomial y2_interval() const { return {ik_[2]}; }
+  Interval_polynomial y1_interval() const { return {ik_[4], ik_[1]}; }
+  Interval_polynomial y0_interval() const { return {ik_[5], ik_[3], ik_[0]}; }
   /// The conic restricted to the horizontal line y = y0, times the square of y0's denominator.
   Polynomial_1 at_y(const Rational& y) const {
     const Integer n = y.numerator(), m = y.denominator();
@@ -113,20 +166,32 @@ private:
  * g (their resultant in y, written out for degrees <= 2 in y; CGAL's generic resultant is an
  * order of magnitude slower). It is zero iff f and g have a common non-vertical component.
  * For a curve without y (vertical lines only) the candidates are its own roots.
+ * The formula, for f = f2 y^2 + f1 y + f0 of degree m in y and g of degree n (m, n >= 1),
+ * in exact or in interval polynomials:
  */
-inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
-  const int m = f.degree_in_y(), n = g.degree_in_y();
-  if (m == 0) return f.y0();
-  if (n == 0) return g.y0();
-  const Polynomial_1 f2(f.y2()), g2(g.y2());
-  const Polynomial_1 &f1 = f.y1(), &f0 = f.y0(), &g1 = g.y1(), &g0 = g.y0();
+template <class P>
+P resultant_y(int m, int n, const P& f2, const P& f1, const P& f0, const P& g2, const P& g1,
+              const P& g0) {
   if (m == 2 && n == 2) {
-    const Polynomial_1 t = f2 * g0 - g2 * f0;
+    const P t = f2 * g0 - g2 * f0;
     return t * t - (f2 * g1 - g2 * f1) * (f1 * g0 - g1 * f0);
   }
   if (m == 1 && n == 1) return f1 * g0 - f0 * g1;
   if (m == 1) return g2 * f0 * f0 - g1 * f0 * f1 + g0 * f1 * f1;
   return f2 * g0 * g0 - f1 * g0 * g1 + f0 * g1 * g1;
+}
+inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
+  const int m = f.degree_in_y(), n = g.degree_in_y();
+  if (m == 0) return f.y0();
+  if (n == 0) return g.y0();
+  return resultant_y(m, n, Polynomial_1(f.y2()), f.y1(), f.y0(), Polynomial_1(g.y2()), g.y1(), g.y0());
+}
+/// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty).
+inline Interval_polynomial resultant_y_interval(const Conic_2& f, const Conic_2& g) {
+  const int m = f.degree_in_y(), n = g.degree_in_y();
+  if (m == 0 || n == 0) return {};
+  return resultant_y(m, n, f.y2_interval(), f.y1_interval(), f.y0_interval(), g.y2_interval(),
+                     g.y1_interval(), g.y0_interval());
 }
 
 } // namespace bisector_conic
