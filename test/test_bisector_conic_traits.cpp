@@ -390,6 +390,30 @@ TEST(CertifiedRoots, EqualityWithoutTheKernel) {
   EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
 }
 
+TEST(CertifiedRoots, HugeCoefficientsStayInTheFilter) {
+  // 2^1100 (x^2 + y^2) - (2^1100 + 1) = 0: a circle of radius just above 1 whose primitive
+  // coefficients overflow doubles. Scaled intervals keep every decision in the filter.
+  const Z big = power_of_two(1100);
+  const auto c = std::make_shared<const Conic>(
+      std::array<Z, 6>{{big, Z(0), big, Z(0), Z(0), -(big + 1)}});
+  const std::vector<Arc> arcs = arcs_of(in_box(c, -2, -2, 2, 2));
+  ASSERT_EQ(arcs.size(), 2u);
+  const Arc line = segment(-2, -1, 2, 1); // y = x / 2 meets it at x = +-sqrt(4/5) (1 + 2^-1101)
+  AV::Bisector_conic_filter::reset_failures();
+  int crossings = 0;
+  for (const Arc& a : arcs)
+    for (const auto& r : intersections(a, line)) {
+      ++crossings;
+      EXPECT_EQ(crossing(r).second, 1u);
+      EXPECT_NEAR(std::abs(pt(crossing(r)).to_double().first), std::sqrt(0.8), 1e-12);
+      EXPECT_EQ(cmp_x(pt(crossing(r)), Q(8944271, 10000000)) == CGAL::LARGER ||
+                    cmp_x(pt(crossing(r)), Q(-8944271, 10000000)) == CGAL::SMALLER,
+                true);
+    }
+  EXPECT_EQ(crossings, 2);
+  EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u);
+}
+
 // ---- whole arrangements and diagrams against the algebraic backend ----
 
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;

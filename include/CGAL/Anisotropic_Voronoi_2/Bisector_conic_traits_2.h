@@ -25,13 +25,15 @@ namespace Anisotropic_Voronoi_2 {
  * Arrangement traits for pieces of conics a x^2 + b xy + c y^2 + d x + e y + f with integer
  * coefficients inside closed boxes, and for segments between rational points.
  *
- * A point keeps how it was made: its x is an algebraic number of CGAL's univariate algebraic
- * kernel on `Gmpz` (rational, or a root of a resultant of two curves, of degree at most 4),
- * its y the branch of a curve through it, y = (u(x) + s sqrt(w(x))) / v(x). An x-monotone
- * curve is a branch of its conic between two points, or a vertical segment. Every predicate
- * first compares cached interval enclosures; only when they overlap does it decide exactly:
- * comparisons of y at one x become signs of integer polynomials at an algebraic number (the
- * kernel's `Sign_at_1`), x-coordinates are compared by the kernel. No double is trusted.
+ * A point keeps how it was made: its x is rational, or a root of the resultant of two curves
+ * (degree at most 4) held in a certified bracket of doubles, or (where intervals could not
+ * isolate it) an algebraic number of CGAL's univariate kernel on `Gmpz`; its y is the branch
+ * of a curve through it, y = (u(x) + s sqrt(w(x))) / v(x). An x-monotone curve is a branch of
+ * its conic between two points, or a vertical segment. Every predicate first compares cached
+ * interval enclosures; only when they overlap does it decide exactly: two roots in
+ * overlapping brackets are equal iff a common factor of their polynomials changes sign on the
+ * overlap, comparisons of y at one x become signs of integer polynomials at the root, and
+ * what remains goes to the kernel (`Compare_1`, `Sign_at_1`). No double is trusted.
  * `Bisector_conic_filter` switches the filter off and counts its failures.
  *
  * A conic that is a pair of rational lines is split into its lines, so that two distinct
@@ -364,11 +366,13 @@ private:
                                                                            : c2.right().x();
     if (cmp(lo, hi) == LARGER) return oi;
     const Conic_2 &f = *c1.support(), &g = *c2.support();
-    // The resultant in intervals first; exactly only if that cannot isolate its roots.
+    // The resultant in intervals first; exactly if that cannot isolate its roots, or if it
+    // is linear (two lines: a rational root, on which later predicates are cheaper).
     std::vector<std::pair<Algebraic_x, int>> roots;
     auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
-    if (!internal::bisector_conic::certified_roots(
-            internal::bisector_conic::resultant_y_interval(f, g), lo, hi, make, roots))
+    const internal::bisector_conic::Interval_polynomial ri =
+        internal::bisector_conic::resultant_y_interval(f, g);
+    if (ri.size() <= 2 || !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots))
       roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
     for (const auto& r : roots) {
       const Algebraic_x& x = r.first;

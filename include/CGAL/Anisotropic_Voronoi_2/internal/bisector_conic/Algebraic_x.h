@@ -11,7 +11,6 @@
 
 #include <boost/optional.hpp>
 
-#include <cfloat>
 #include <cmath>
 #include <memory>
 #include <tuple>

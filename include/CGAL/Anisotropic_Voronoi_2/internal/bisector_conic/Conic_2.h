@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cfloat>
 #include <cmath>
 #include <initializer_list>
 #include <vector>
@@ -36,7 +35,10 @@ inline Interval scaled_interval(const Integer& z, long top) {
   const double d = mpz_get_d_2exp(&e, z.mpz()); // truncated: |d| <= |z| / 2^e < |d| + ulp
   const double u = std::nextafter(d, d > 0 ? 1.0 : -1.0);
   const long s = e - top + 1;
-  if (s < -1000) return Interval(-DBL_MIN, DBL_MIN); // far below the largest: never decisive
+  if (s < -1000) { // |z| / 2^(top - 1) < 2^s: far below the largest, never decisive
+    const double t = std::ldexp(1.0, -1000);
+    return Interval(-t, t);
+  }
   return Interval(std::ldexp(std::min(d, u), int(s)), std::ldexp(std::max(d, u), int(s)));
 }
 
@@ -186,12 +188,15 @@ inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
   if (n == 0) return g.y0();
   return resultant_y(m, n, Polynomial_1(f.y2()), f.y1(), f.y0(), Polynomial_1(g.y2()), g.y1(), g.y0());
 }
-/// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty).
+/// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty),
+/// without the leading coefficients that are exactly zero (those of the exact resultant).
 inline Interval_polynomial resultant_y_interval(const Conic_2& f, const Conic_2& g) {
   const int m = f.degree_in_y(), n = g.degree_in_y();
   if (m == 0 || n == 0) return {};
-  return resultant_y(m, n, f.y2_interval(), f.y1_interval(), f.y0_interval(), g.y2_interval(),
-                     g.y1_interval(), g.y0_interval());
+  Interval_polynomial r = resultant_y(m, n, f.y2_interval(), f.y1_interval(), f.y0_interval(),
+                                      g.y2_interval(), g.y1_interval(), g.y0_interval());
+  while (!r.empty() && r.back().inf() == 0 && r.back().sup() == 0) r.pop_back();
+  return r;
 }
 
 } // namespace bisector_conic
