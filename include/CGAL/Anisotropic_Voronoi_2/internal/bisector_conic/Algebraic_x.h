@@ -27,7 +27,7 @@ typedef Algebraic_kernel::Algebraic_real_1 Algebraic_real;
 static_assert(std::is_same<Algebraic_kernel::Bound, Rational>::value, "rational bounds");
 
 /// Interval coefficients (by increasing degree) of p / 2^k, for the k that brings the
-/// largest to [1/2, 1): the same signs as p, and no overflow of doubles for huge integers.
+/// largest to [1, 2): the same signs as p, and no overflow of doubles for huge integers.
 inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
   std::vector<Interval> r;
   if (CGAL::is_zero(p)) return r;
