@@ -462,22 +462,25 @@ private:
     }
     if (cv.xmin() == cv.xmax()) return oi;
     std::vector<Algebraic_x> base = {x0, x1};
-    auto add_inside = [&](const Polynomial_1& p, std::vector<Algebraic_x>& to) {
-      if (CGAL::is_zero(p)) return;
-      for (const auto& r : real_roots(p, x0, x1))
+    auto add_inside = [&](const std::vector<std::pair<Algebraic_x, int>>& roots,
+                          std::vector<Algebraic_x>& to) {
+      for (const auto& r : roots)
         if (cmp(r.first, x0) == LARGER && cmp(r.first, x1) == SMALLER) to.push_back(r.first);
+    };
+    auto roots_of = [&](const Polynomial_1& p) {
+      return CGAL::is_zero(p) ? std::vector<std::pair<Algebraic_x, int>>() : real_roots(p, x0, x1);
     };
     const bool two = g->degree_in_y() == 2;
     std::vector<std::pair<Algebraic_x, int>> disc_roots;
     if (two) {
-      add_inside(g->disc(), base);
-      if (!CGAL::is_zero(g->disc())) disc_roots = real_roots(g->disc(), x0, x1);
+      disc_roots = roots_of(g->disc());
+      add_inside(disc_roots, base);
     } else {
-      add_inside(g->y1(), base); // the pole
+      add_inside(roots_of(g->y1()), base); // the pole
     }
     std::vector<Algebraic_x> crossings[2];
-    add_inside(g->at_y(cv.ymin()), crossings[0]);
-    if (cv.ymax() != cv.ymin()) add_inside(g->at_y(cv.ymax()), crossings[1]);
+    add_inside(roots_of(g->at_y(cv.ymin())), crossings[0]);
+    if (cv.ymax() != cv.ymin()) add_inside(roots_of(g->at_y(cv.ymax())), crossings[1]);
     const Y_formula bottom(cv.ymin()), top(cv.ymax());
     std::vector<int> branches;
     if (!two) branches = {0};

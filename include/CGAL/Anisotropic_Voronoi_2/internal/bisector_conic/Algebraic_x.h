@@ -31,10 +31,8 @@ static_assert(std::is_same<Algebraic_kernel::Bound, Rational>::value, "rational 
 inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
   std::vector<Interval> r;
   if (CGAL::is_zero(p)) return r;
-  long top = 0;
-  for (int i = 0; i <= p.degree(); ++i)
-    if (!CGAL::is_zero(p[i])) top = std::max(top, long(mpz_sizeinbase(p[i].mpz(), 2)));
-  for (int i = 0; i <= p.degree(); ++i) r.push_back(scaled_interval(p[i], top));
+  const long top = max_bit_length(p);
+  for (const Integer& z : p) r.push_back(scaled_interval(z, top));
   return r;
 }
 
@@ -373,10 +371,10 @@ inline Sign sign_at(const Polynomial_1& p, const Algebraic_x& x) {
   }
   if (const Polynomial_1* q = x.certified_polynomial()) {
     const Polynomial_1 g = common_factor(p, *q);
-    if (g.degree() > 0 && CGAL::sign(evaluate(g, Rational(x.interval.inf()))) ==
-                              -CGAL::sign(evaluate(g, Rational(x.interval.sup()))) &&
-        CGAL::sign(evaluate(g, Rational(x.interval.inf()))) != ZERO)
-      return ZERO;
+    if (g.degree() > 0) {
+      const Sign s0 = CGAL::sign(evaluate(g, Rational(x.interval.inf())));
+      if (s0 != ZERO && s0 == -CGAL::sign(evaluate(g, Rational(x.interval.sup())))) return ZERO;
+    }
   }
   Bisector_conic_filter::count_failure();
   return Algebraic_kernel::Sign_at_1()(p, x.exact());

@@ -27,6 +27,15 @@ typedef Interval_nt<> Interval;
 inline Interval to_ia(const Integer& z) { return Interval(CGAL::to_interval(z)); }
 inline Interval to_ia(const Rational& q) { return Interval(CGAL::to_interval(q)); }
 
+/// The largest bit length of the integers (0 if all are zero).
+template <class Range>
+long max_bit_length(const Range& zs) {
+  long top = 0;
+  for (const Integer& z : zs)
+    if (!CGAL::is_zero(z)) top = std::max(top, long(mpz_sizeinbase(z.mpz(), 2)));
+  return top;
+}
+
 /// An enclosure of z / 2^(top - 1) for top >= the bit length of z: huge integers do not
 /// overflow doubles.
 inline Interval scaled_interval(const Integer& z, long top) {
@@ -109,9 +118,7 @@ public:
     disc_ = y1_ * y1_ - Polynomial_1(4 * c) * y0_;
     // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
     // and no overflow of doubles for huge coefficients).
-    long top = 0;
-    for (const Integer& z : k_)
-      if (!CGAL::is_zero(z)) top = std::max(top, long(mpz_sizeinbase(z.mpz(), 2)));
+    const long top = max_bit_length(k_);
     for (int i = 0; i < 6; ++i) ik_[i] = scaled_interval(k_[i], top);
   }
 
