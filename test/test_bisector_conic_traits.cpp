@@ -453,6 +453,43 @@ std::array<std::size_t, 3> local_arrangement(const std::vector<Site>& s, const K
   return {{arr.number_of_vertices(), arr.number_of_edges(), arr.number_of_faces()}};
 }
 
+// A Voronoi vertex of three sites, made as a crossing of the bisectors of (0, 1) and (1, 2),
+// lies on the bisector of (0, 2), their sum: its sign there is zero without the exact path,
+// and the exact path agrees.
+TEST(BisectorConicTraits, ThirdBisectorVanishesAtAVertexWithoutTheExactPath) {
+  const AV::Bisector_conic_backend<K> backend;
+  const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
+  const K::Iso_rectangle_2 box(KPoint(-4, -4), KPoint(5, 5));
+  auto arcs = [&](const std::vector<Site>& s, int i, int j) {
+    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
+    backend.clip_to_box(bis(s[i], s[j]), box, std::back_inserter(parts));
+    std::vector<Arc> r;
+    for (const auto& p : parts)
+      if (const Arc* a = boost::get<Arc>(&p)) r.push_back(*a);
+    return r;
+  };
+  int vertices = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const std::vector<Site> s = random_sites(seed, 3);
+    for (const Arc& a : arcs(s, 0, 1))
+      for (const Arc& b : arcs(s, 1, 2))
+        for (const auto& x : intersections(a, b)) {
+          const Point& p = pt(crossing(x));
+          if (p.x().rational) continue; // rational vertices are cheap anyway
+          ++vertices;
+          AV::Bisector_conic_filter::reset_failures();
+          EXPECT_EQ(backend.sign_at(bis(s[0], s[2]), p), CGAL::ZERO);
+          EXPECT_EQ(backend.sign_at(bis(s[2], s[0]), p), CGAL::ZERO);
+          EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u) << "seed " << seed;
+          AV::Bisector_conic_filter::set_exact_only(true);
+          EXPECT_EQ(backend.sign_at(bis(s[0], s[2]), p), CGAL::ZERO);
+          AV::Bisector_conic_filter::set_exact_only(false);
+          EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
+        }
+  }
+  EXPECT_GT(vertices, 3);
+}
+
 TEST(BisectorConicArrangement, AllBisectorsOfFewSitesMatchAlgebraicTraits) {
   const K::Iso_rectangle_2 box(KPoint(0, 0), KPoint(1, 1));
   for (unsigned seed : {1u, 2u, 3u}) {

@@ -3,6 +3,7 @@
 // recomputations away from ties.
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 
 #include <gtest/gtest.h>
 
@@ -204,6 +205,48 @@ TEST(Termination, InputAngleConditionMatchesDoubleAngles) {
       EXPECT_EQ(ok(M, o, a, b, g2), angle >= need) << angle << " vs " << need;
     }
   }
+}
+
+// The search of the loose diagram asks whether g < 0 somewhere on a curve inside a box.
+// On the unit circle near (0.7, 0.7), x + y >= 1.4 in the box [0.6, 0.8]^2 although the
+// box has corners where x + y = 1.2: only the curve's part of the box counts.
+TEST(ArcBounds, NegativeOnTheCurveInsideABox) {
+  using AV::internal::Interval;
+  const AV::internal::Interval_conic circle = {{1, 0, 1, 0, 0, -1}};
+  const AV::internal::Interval_box b{Interval(0.6, 0.8), Interval(0.6, 0.8)};
+  auto line = [](double c) { return AV::internal::Interval_conic{{0, 0, 0, 1, 1, -c}}; };
+  EXPECT_FALSE(AV::internal::may_be_negative_on(&circle, line(1.3), b));
+  EXPECT_TRUE(AV::internal::may_be_negative_on(nullptr, line(1.3), b)); // the box alone
+  EXPECT_TRUE(AV::internal::may_be_negative_on(&circle, line(1.41), b)); // (0.8, 0.6): 1.4
+}
+
+// Against exact points of circles: where the test says "not negative", no rational point
+// of the circle in the box has g < 0; and some answers are "not negative".
+TEST(ArcBounds, NegativeOnTheCurveMatchesExactCirclePoints) {
+  using AV::internal::Interval;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int certain = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    auto q = [](double v) { return std::round(v * 1024) / 1024; }; // squares exact in doubles
+    const double cx = q(U(rng) / 4), cy = q(U(rng) / 4), r = q(0.5 + U(rng) / 4);
+    const AV::internal::Interval_conic circle = {{1, 0, 1, -2 * cx, -2 * cy, cx * cx + cy * cy - r * r}};
+    const double gx = U(rng), gy = U(rng), gc = U(rng) / 2; // g = gx x + gy y + gc
+    const AV::internal::Interval_conic g = {{0, 0, 0, gx, gy, gc}};
+    const double x0 = U(rng), y0 = U(rng), w = (U(rng) + 1.5) / 4;
+    const AV::internal::Interval_box b{Interval(x0, x0 + w), Interval(y0, y0 + w)};
+    if (AV::internal::may_be_negative_on(&circle, g, b)) continue;
+    ++certain;
+    for (int k = -400; k <= 400; ++k) { // (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2), t = tan
+      for (int sign : {1, -1}) {
+        const FT t(k, 100), d = 1 + t * t;
+        const FT px = FT(cx) + sign * FT(r) * (1 - t * t) / d, py = FT(cy) + FT(r) * 2 * t / d;
+        if (px < FT(x0) || px > FT(x0 + w) || py < FT(y0) || py > FT(y0 + w)) continue;
+        ASSERT_GE(FT(gx) * px + FT(gy) * py + FT(gc), 0) << "trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(certain, 30);
 }
 
 } // namespace

@@ -104,6 +104,11 @@ public:
 private:
   typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
   typedef typename Base::Geom_traits::Conic_coefficients Conic_coefficients;
+  typedef Anisotropic_Voronoi_2::internal::Interval_conic Interval_conic;
+  struct Bisector { // d_a^2 - d_u^2, exactly and in intervals
+    Conic_coefficients exact;
+    Interval_conic intervals;
+  };
 
   // Keeps the owner of a face that an inserted curve splits, and records the faces that
   // inserted curves touch (a curve may also dangle in a face without splitting it).
@@ -163,7 +168,7 @@ private:
     for (Face_handle g : searched) {
       if (!this->has_owner(g)) continue;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
-        const Interval_box b = edge_box(h);
+        const Interval_box b = edge_box(h, edge_bisector(h));
         auto it = around.find(this->owner(g));
         if (it == around.end()) around.emplace(this->owner(g), b);
         else it->second = it->second.join(b);
@@ -179,7 +184,7 @@ private:
       observer_.touched = &touched;
       for (const auto& ub : around) {
         std::vector<typename Backend::Curve_or_point> parts;
-        this->backend().clip_to_box(bisector(ps, ub.first), clip_box(ub.second),
+        this->backend().clip_to_box(bisector(ps, ub.first).exact, clip_box(ub.second),
                                     std::back_inserter(parts));
         for (const auto& part : parts)
           if (const auto* cv = boost::get<typename Base::Arr_curve_2>(&part)) {
@@ -243,41 +248,53 @@ private:
   // d_a^2 - d_u^2. An insertion asks for the same few bisectors at every edge and vertex it
   // looks at, and for those of neighbouring sites again in the next insertions: they are kept,
   // those of the site being inserted until the insertion ends (it may fail), the others for good.
-  const Conic_coefficients& bisector(const Paraboloid& a, std::size_t u) const {
-    std::map<std::pair<std::size_t, std::size_t>, Conic_coefficients>& cache =
+  const Bisector& bisector(const Paraboloid& a, std::size_t u) const {
+    std::map<std::pair<std::size_t, std::size_t>, Bisector>& cache =
         a.index == this->sites_.size() ? new_bisectors_ : bisectors_;
     const auto key = std::make_pair(a.index, u);
     auto it = cache.find(key);
-    if (it == cache.end())
-      it = cache.emplace(key, Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_})).first;
+    if (it == cache.end()) {
+      Bisector b{Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_}), {}};
+      b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
+      it = cache.emplace(key, std::move(b)).first;
+    }
     return it->second;
   }
 
-  // A certified box around the edge of h. An edge between faces owned by u and v lies on
-  // their bisector; the other edges (box sides) are segments.
-  Interval_box edge_box(Halfedge_handle h) const {
+  // The bisector that the edge of h lies on, if it separates two owners; null for the box
+  // sides (segments) and for an edge with one owner on both sides (not left by insert()).
+  const Bisector* edge_bisector(Halfedge_handle h) const {
+    const Face_handle f = h->face(), g = h->twin()->face();
+    if (!this->has_owner(f) || !this->has_owner(g) || this->owner(f) == this->owner(g))
+      return nullptr;
+    return &bisector(Paraboloid{this->owner(f), this->sites_[this->owner(f)], this->box_},
+                     this->owner(g));
+  }
+
+  // A certified box around the edge of h, given its bisector e (edge_bisector(h)).
+  Interval_box edge_box(Halfedge_handle h, const Bisector* e) const {
     const auto p = this->backend().to_interval(h->source()->point());
     const auto q = this->backend().to_interval(h->target()->point());
     const Interval_box a{p[0], p[1]}, b{q[0], q[1]};
     const Face_handle f = h->face(), g = h->twin()->face();
-    if (!this->has_owner(f) || !this->has_owner(g)) return a.join(b);
-    if (this->owner(f) == this->owner(g)) { // not left by insert(); the whole box is safe
+    if (!e && this->has_owner(f) && this->has_owner(g)) { // one owner: the whole box is safe
       const Box_2& B = this->box_;
       using Anisotropic_Voronoi_2::internal::interval;
       return {Interval(interval(B.xmin()).inf(), interval(B.xmax()).sup()),
               Interval(interval(B.ymin()).inf(), interval(B.ymax()).sup())};
     }
-    return Anisotropic_Voronoi_2::internal::conic_arc_box(
-        bisector(Paraboloid{this->owner(f), this->sites_[this->owner(f)], this->box_},
-                 this->owner(g)),
-        a, b, this->backend().is_vertical(h->curve()));
+    if (!e) return a.join(b);
+    return Anisotropic_Voronoi_2::internal::conic_arc_box(e->exact, e->intervals, a, b,
+                                                          this->backend().is_vertical(h->curve()));
   }
 
-  // Can s be nearer than the owner of h's face somewhere on h's edge? (false only if certain)
+  // Can s be nearer than the owner of h's face somewhere on h's edge? (false only if certain:
+  // d_s^2 - d_owner^2 is positive on the part of the edge's box near its bisector)
   bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h) const {
     if (!this->has_owner(h->face())) return true;
-    return Anisotropic_Voronoi_2::internal::evaluate(bisector(ps, this->owner(h->face())),
-                                                     edge_box(h)).inf() <= 0;
+    const Bisector* e = edge_bisector(h);
+    return Anisotropic_Voronoi_2::internal::may_be_negative_on(
+        e ? &e->intervals : nullptr, bisector(ps, this->owner(h->face())).intervals, edge_box(h, e));
   }
 
   // The rational box a clipping box of doubles stands for, inside the diagram's box.
@@ -296,14 +313,14 @@ private:
     const auto key = std::make_pair(static_cast<const void*>(&*v), u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const Conic_coefficients& f = bisector(ps, u);
+    const Bisector& f = bisector(ps, u);
     const auto p = this->backend().to_interval(v->point());
-    const Interval r = Anisotropic_Voronoi_2::internal::evaluate(f, Interval_box{p[0], p[1]});
+    const Interval r = Anisotropic_Voronoi_2::internal::evaluate(f.intervals, Interval_box{p[0], p[1]});
     Sign sg = ZERO;
     if (r.inf() > 0) sg = POSITIVE;
     else if (r.sup() < 0) sg = NEGATIVE;
     else if (filter_only) return ZERO;
-    else sg = this->backend().sign_at(f, v->point());
+    else sg = this->backend().sign_at(f.exact, v->point());
     cache.emplace(key, sg);
     return sg;
   }
@@ -380,7 +397,7 @@ private:
   }
 
   std::map<Point_2, std::size_t> taken_;
-  mutable std::map<std::pair<std::size_t, std::size_t>, Conic_coefficients> bisectors_, new_bisectors_;
+  mutable std::map<std::pair<std::size_t, std::size_t>, Bisector> bisectors_, new_bisectors_;
   Split_observer observer_;
   Statistics stats_;
 };

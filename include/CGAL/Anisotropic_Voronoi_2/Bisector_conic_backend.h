@@ -104,8 +104,7 @@ public:
     while (first < 6 && z[first] == 0) ++first;
     if (first == 6) return ZERO;
     const Conic_2 f(z); // normalised to a positive first coefficient
-    return CGAL::sign(z[first]) *
-           internal::bisector_conic::sign_of_conic_at(f, p.x(), p.y(), p.y_interval());
+    return CGAL::sign(z[first]) * internal::bisector_conic::sign_of_conic_at(f, p);
   }
 
   /// A point in the relative interior of a bounded x-monotone curve, with a rational x (a

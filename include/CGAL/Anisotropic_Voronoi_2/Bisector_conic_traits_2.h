@@ -390,7 +390,7 @@ private:
            internal::bisector_conic::sign_at(Polynomial_1(f.y2()) * g.y1() -
                                                  Polynomial_1(g.y2()) * f.y1(), x) != ZERO))
         m = Multiplicity(r.second);
-      oi = output_point(end ? *end : Point_2(x, c1.y()), m, oi);
+      oi = output_point(end ? *end : Point_2(x, c1.y(), c1.support(), c2.support()), m, oi);
     }
     return oi;
   }

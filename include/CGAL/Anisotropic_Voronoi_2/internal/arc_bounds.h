@@ -4,7 +4,10 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <algorithm>
 #include <array>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
@@ -24,50 +27,94 @@ struct Interval_box {
 template <class FT>
 Interval interval(const FT& v) { return Interval(CGAL::to_interval(v)); }
 
-/// a x^2 + b xy + c y^2 + d x + e y + f over a box, in interval arithmetic, expanded around
-/// the box centre (x0, y0) so that the large terms of a small box do not cancel badly:
-/// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2.
+/// The coefficients a, b, c, d, e, f of a x^2 + b xy + c y^2 + d x + e y + f, as intervals.
+typedef std::array<Interval, 6> Interval_conic;
+
 template <class Coefficients>
-Interval evaluate(const Coefficients& f, const Interval_box& b) {
+Interval_conic interval_conic(const Coefficients& f) {
+  Interval_conic r;
+  for (int i = 0; i < 6; ++i) r[i] = interval(f[i]);
+  return r;
+}
+
+/// The conic f over a box, in interval arithmetic, expanded around the box centre (x0, y0) so
+/// that the large terms of a small box do not cancel badly:
+/// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2.
+inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
   const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
   const Interval X(x0), Y(y0), dx = b.x - X, dy = b.y - Y;
-  const Interval A = interval(f[0]), B = interval(f[1]), C = interval(f[2]), D = interval(f[3]),
-                 E = interval(f[4]), F = interval(f[5]);
+  const Interval &A = f[0], &B = f[1], &C = f[2], &D = f[3], &E = f[4], &F = f[5];
   const Interval value = A * X * X + B * X * Y + C * Y * Y + D * X + E * Y + F;
   const Interval fx = 2 * A * X + B * Y + D, fy = B * X + 2 * C * Y + E;
   return value + fx * dx + fy * dy + A * square(dx) + B * dx * dy + C * square(dy);
 }
 
 /*!
- * A box that contains the x-monotone arc of the conic f (exact coefficients, FT) whose ends lie
- * in the boxes p and q. Inside its x-range a non-vertical arc is highest or lowest only where
- * f_x = 2a x + b y + d vanishes. With a != 0, eliminating x gives
- * (4ac - b^2) y^2 + (4ae - 2bd) y + (4af - d^2) = 0, whose roots (with x = -(b y + d) / 2a)
- * are the candidates; a candidate joins the box when its x may be in the arc's x-range. With
- * a = 0, f_x vanishes on the conic only along lines of it, which the arc's ends bound.
- * `vertical` arcs lie between their ends.
+ * Whether g may be negative at a point of the curve f = 0 in the box b (null f: at a point of
+ * b), false only when that is certain. A box of a long arc holds much where the arc is not:
+ * b is halved across its longer side, depth first, keeping the halves where f may vanish and
+ * g may be negative, down to `depth` halvings and `budget` boxes in all.
+ */
+inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
+                               const Interval_box& b, int depth = 10, int budget = 64) {
+  std::vector<std::pair<Interval_box, int>> todo = {{b, 0}};
+  while (!todo.empty()) {
+    const Interval_box c = todo.back().first;
+    const int level = todo.back().second;
+    todo.pop_back();
+    if (evaluate(g, c).inf() > 0) continue;
+    if (f) {
+      const Interval v = evaluate(*f, c);
+      if (v.inf() > 0 || v.sup() < 0) continue;
+    }
+    if (level == depth || --budget <= 0) return true;
+    const bool across_x = c.x.sup() - c.x.inf() >= c.y.sup() - c.y.inf();
+    const Interval& side = across_x ? c.x : c.y;
+    const double m = side.inf() / 2 + side.sup() / 2;
+    if (!(m > side.inf() && m < side.sup())) return true; // too small to halve
+    const Interval lo(side.inf(), m), hi(m, side.sup());
+    todo.push_back({across_x ? Interval_box{hi, c.y} : Interval_box{c.x, hi}, level + 1});
+    todo.push_back({across_x ? Interval_box{lo, c.y} : Interval_box{c.x, lo}, level + 1});
+  }
+  return false;
+}
+
+/*!
+ * A box that contains the x-monotone arc of the conic f (exact coefficients, FT; fi the same
+ * as intervals) whose ends lie in the boxes p and q. Inside its x-range a non-vertical arc is
+ * highest or lowest only where f_x = 2a x + b y + d vanishes. With a != 0, eliminating x gives
+ * L y^2 + B y + C = 0, L = 4ac - b^2, B = 4ae - 2bd, C = 4af - d^2, whose roots (with
+ * x = -(b y + d) / 2a) are the candidates; a candidate joins the box when its x may be in the
+ * arc's x-range. With a = 0, f_x vanishes on the conic only along lines of it, which the
+ * arc's ends bound. `vertical` arcs lie between their ends. L, B, C are taken in intervals,
+ * exactly only when the interval L does not tell whether the equation is quadratic.
  */
 template <class Coefficients>
-Interval_box conic_arc_box(const Coefficients& f, const Interval_box& p, const Interval_box& q,
-                           bool vertical) {
-  typedef typename Coefficients::value_type FT;
+Interval_box conic_arc_box(const Coefficients& f, const Interval_conic& fi, const Interval_box& p,
+                           const Interval_box& q, bool vertical) {
   Interval_box r = p.join(q);
   if (vertical || f[0] == 0) return r;
-  const FT &a = f[0], &b = f[1], &c = f[2], &d = f[3], &e = f[4], &g = f[5];
-  const FT L = 4 * a * c - b * b, B = 4 * a * e - 2 * b * d, C = 4 * a * g - d * d;
+  const Interval &a = fi[0], &b = fi[1], &c = fi[2], &d = fi[3], &e = fi[4], &g = fi[5];
+  Interval L = 4 * a * c - square(b), B = 4 * a * e - 2 * b * d, C = 4 * a * g - square(d);
+  if (L.inf() <= 0 && L.sup() >= 0) { // an exact zero converts to [0, 0]
+    L = interval(4 * f[0] * f[2] - f[1] * f[1]);
+    B = interval(4 * f[0] * f[4] - 2 * f[1] * f[3]);
+    C = interval(4 * f[0] * f[5] - f[3] * f[3]);
+  }
+  const bool linear = L.inf() == 0 && L.sup() == 0;
   std::array<Interval, 2> ys;
   int n = 0;
-  if (L != 0) {
-    const FT disc = B * B - 4 * L * C;
-    if (disc < 0) return r;
-    const Interval s = sqrt(interval(disc));
-    ys[n++] = (-interval(B) + s) / interval(2 * L);
-    ys[n++] = (-interval(B) - s) / interval(2 * L);
-  } else if (B != 0) {
-    ys[n++] = -interval(C) / interval(B);
+  if (!linear) { // a root interval that L or the discriminant straddling 0 makes wide is still safe
+    const Interval disc = square(B) - 4 * L * C;
+    if (disc.sup() < 0) return r;
+    const Interval s = sqrt(Interval((std::max)(disc.inf(), 0.0), disc.sup()));
+    ys[n++] = (-B + s) / (2 * L);
+    ys[n++] = (-B - s) / (2 * L);
+  } else if (B.inf() != 0 || B.sup() != 0) {
+    ys[n++] = -C / B;
   }
   for (int i = 0; i < n; ++i) {
-    const Interval x = -(interval(b) * ys[i] + interval(d)) / interval(2 * a);
+    const Interval x = -(b * ys[i] + d) / (2 * a);
     if (x.sup() >= r.x.inf() && x.inf() <= r.x.sup()) r = r.join({r.x, ys[i]});
   }
   return r;

@@ -170,6 +170,21 @@ private:
   Polynomial_1 y1_, y0_, disc_;
 };
 
+/// Whether h = alpha f + beta g for rationals alpha, beta: then h vanishes wherever f and g do.
+inline bool is_combination(const Conic_2& h, const Conic_2& f, const Conic_2& g) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = i + 1; j < 6; ++j) {
+      const Integer d = f[i] * g[j] - f[j] * g[i];
+      if (CGAL::is_zero(d)) continue;
+      // the only candidate: d h = (h_i g_j - h_j g_i) f + (f_i h_j - f_j h_i) g
+      const Integer a = h[i] * g[j] - h[j] * g[i], b = f[i] * h[j] - f[j] * h[i];
+      for (int k = 0; k < 6; ++k)
+        if (d * h[k] != a * f[k] + b * g[k]) return false;
+      return true;
+    }
+  return h == f; // f and g are the same curve (normalised coefficients)
+}
+
 /*!
  * A polynomial in x whose real roots contain the x-coordinates of the common points of f and
  * g (their resultant in y, written out for degrees <= 2 in y; CGAL's generic resultant is an

@@ -22,27 +22,43 @@ class Point_2 {
     Algebraic_x x;
     Y_formula y;
     Interval iy;
+    std::shared_ptr<const Conic_2> f, g; // two curves through the point, if known
   };
 
 public:
   Point_2() : rep_(origin()) {}
   Point_2(const Rational& x, const Rational& y)
-    : rep_(std::make_shared<const Rep>(Rep{Algebraic_x(x), Y_formula(y), to_ia(y)})) {}
+    : rep_(std::make_shared<const Rep>(
+          Rep{Algebraic_x(x), Y_formula(y), to_ia(y), nullptr, nullptr})) {}
   /// The point (x, y(x)). A graph y = -y0/y1 at a rational x gives a rational point.
   Point_2(const Algebraic_x& x, const Y_formula& y) {
     if (x.rational && !y.is_constant() && y.branch() == 0) {
       const Rational xq = x.rational_value();
       const Rational yq = -evaluate(y.conic()->y0(), xq) / evaluate(y.conic()->y1(), xq);
-      rep_ = std::make_shared<const Rep>(Rep{x, Y_formula(yq), to_ia(yq)});
+      rep_ = std::make_shared<const Rep>(Rep{x, Y_formula(yq), to_ia(yq), nullptr, nullptr});
     } else {
-      rep_ = std::make_shared<const Rep>(Rep{x, y, y(x.interval)});
+      rep_ = std::make_shared<const Rep>(Rep{x, y, y(x.interval), nullptr, nullptr});
     }
+  }
+  /// The same, for a common point of the curves f and g (so that conics through all their
+  /// common points are recognised: see vanishes()).
+  Point_2(const Algebraic_x& x, const Y_formula& y, std::shared_ptr<const Conic_2> f,
+          std::shared_ptr<const Conic_2> g)
+    : Point_2(x, y) {
+    std::shared_ptr<Rep> r = std::make_shared<Rep>(*rep_);
+    r->f = std::move(f);
+    r->g = std::move(g);
+    rep_ = std::move(r);
   }
 
   const Algebraic_x& x() const { return rep_->x; }
   const Y_formula& y() const { return rep_->y; }
   const Interval& x_interval() const { return rep_->x.interval; }
   const Interval& y_interval() const { return rep_->iy; }
+  /// Whether h vanishes here because it is a combination of two curves through the point:
+  /// at a Voronoi vertex of sites u, v, w on the bisectors of (u, v) and (v, w), the third
+  /// bisector d_u^2 - d_w^2 is their sum. (False says nothing.)
+  bool vanishes(const Conic_2& h) const { return rep_->f && is_combination(h, *rep_->f, *rep_->g); }
   /// The same representation (hence the same point).
   bool is_identical(const Point_2& o) const { return rep_ == o.rep_; }
   std::pair<double, double> to_double() const {
@@ -52,11 +68,31 @@ public:
 private:
   static const std::shared_ptr<const Rep>& origin() {
     static const std::shared_ptr<const Rep> o =
-        std::make_shared<const Rep>(Rep{Algebraic_x(Rational(0)), Y_formula(Rational(0)), Interval(0)});
+        std::make_shared<const Rep>(Rep{Algebraic_x(Rational(0)), Y_formula(Rational(0)), Interval(0), nullptr, nullptr});
     return o;
   }
   std::shared_ptr<const Rep> rep_;
 };
+
+/// Exact sign of the conic f at p: intervals first, then zero if p.vanishes(f), then exactly.
+inline Sign sign_of_conic_at(const Conic_2& f, const Point_2& p) {
+  if (!Bisector_conic_filter::exact_only()) {
+    const Interval v = f.value(p.x_interval(), p.y_interval());
+    if (v.inf() > 0) return POSITIVE;
+    if (v.sup() < 0) return NEGATIVE;
+    if (p.vanishes(f)) return ZERO;
+  }
+  Bisector_conic_filter::count_failure();
+  Polynomial_1 u, v, w;
+  int s;
+  p.y().polynomials(u, v, w, s);
+  // v^2 f(x, y) = [c (u^2 + s^2 w) + y1 u v + y0 v^2] + s sqrt(w) [2 c u + y1 v]
+  const Polynomial_1 c(f.y2());
+  const Polynomial_1 a = c * (u * u + Polynomial_1(Integer(s * s)) * w) + f.y1() * u * v +
+                         f.y0() * v * v;
+  const Polynomial_1 b = Polynomial_1(Integer(s)) * (Polynomial_1(2) * c * u + f.y1() * v);
+  return sign_sqrt(a, b, w, p.x());
+}
 
 inline std::ostream& operator<<(std::ostream& os, const Point_2& p) {
   return os << "(" << p.to_double().first << ", " << p.to_double().second << ")";

@@ -110,26 +110,6 @@ inline Comparison_result compare_y(const Y_formula& y1, const Y_formula& y2, con
   return Comparison_result(sum * sign_at(v1, x) * sign_at(v2, x));
 }
 
-/// Exact sign of the conic f at (x, y(x)). Interval first (iy encloses y(x)).
-inline Sign sign_of_conic_at(const Conic_2& f, const Algebraic_x& x, const Y_formula& y,
-                             const Interval& iy) {
-  if (!Bisector_conic_filter::exact_only()) {
-    const Interval v = f.value(x.interval, iy);
-    if (v.inf() > 0) return POSITIVE;
-    if (v.sup() < 0) return NEGATIVE;
-  }
-  Bisector_conic_filter::count_failure();
-  Polynomial_1 u, v, w;
-  int s;
-  y.polynomials(u, v, w, s);
-  // v^2 f(x, y) = [c (u^2 + s^2 w) + y1 u v + y0 v^2] + s sqrt(w) [2 c u + y1 v]
-  const Polynomial_1 c(f.y2());
-  const Polynomial_1 a = c * (u * u + Polynomial_1(Integer(s * s)) * w) + f.y1() * u * v +
-                         f.y0() * v * v;
-  const Polynomial_1 b = Polynomial_1(Integer(s)) * (Polynomial_1(2) * c * u + f.y1() * v);
-  return sign_sqrt(a, b, w, x);
-}
-
 } // namespace bisector_conic
 } // namespace internal
 } // namespace Anisotropic_Voronoi_2
