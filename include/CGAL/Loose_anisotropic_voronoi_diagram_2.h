@@ -110,11 +110,17 @@ private:
     Interval_conic intervals;
   };
 
-  // Keeps the owner of a face that an inserted curve splits, and records the faces that
-  // inserted curves touch (a curve may also dangle in a face without splitting it).
+  // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
+  typedef std::map<const void*, std::size_t> On_bisector;
+
+  // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
+  // curves touch (a curve may also dangle in a face without splitting it), and the edges that
+  // the bisector of the new site and `owner` is made of, pieces split from them included.
   struct Split_observer : Arr_observer<Base_arrangement> {
     std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
     std::vector<Face_handle>* touched = nullptr;
+    On_bisector* on_bisector = nullptr;
+    std::size_t owner = 0;
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
       if (searched && searched->count(f)) searched->insert(nf);
@@ -122,6 +128,16 @@ private:
     }
     void after_create_edge(Halfedge_handle e) override {
       if (touched) touched->push_back(e->face());
+      if (on_bisector) record(e, owner);
+    }
+    void after_split_edge(Halfedge_handle e1, Halfedge_handle e2) override {
+      if (!on_bisector) return;
+      const auto it = on_bisector->find(&*e1);
+      if (it != on_bisector->end()) record(e2, it->second);
+    }
+    void record(Halfedge_handle e, std::size_t u) {
+      (*on_bisector)[&*e] = u;
+      (*on_bisector)[&*e->twin()] = u;
     }
   };
 
@@ -175,14 +191,17 @@ private:
       });
     }
     std::vector<Face_handle> touched;
+    On_bisector on_bisector;
     {
       struct Watch { // the observer must not keep pointers to these sets if anything throws
         Split_observer& o;
-        ~Watch() { o.searched = nullptr; o.touched = nullptr; }
+        ~Watch() { o.searched = nullptr; o.touched = nullptr; o.on_bisector = nullptr; }
       } watch{observer_};
       observer_.searched = &searched;
       observer_.touched = &touched;
+      observer_.on_bisector = &on_bisector;
       for (const auto& ub : around) {
+        observer_.owner = ub.first;
         std::vector<typename Backend::Curve_or_point> parts;
         this->backend().clip_to_box(bisector(ps, ub.first).exact, clip_box(ub.second),
                                     std::back_inserter(parts));
@@ -198,6 +217,12 @@ private:
     // Step 3: f is the component, around s, of the faces of G where s is nearer, connected
     // across edges where s is nearer too. Give it to s.
     Sign_cache cache;
+    // On an edge of the bisector of s and u, d_s - d_u is zero: no need to ask the traits.
+    auto edge_sign = [&](Halfedge_handle h, Face_handle g) {
+      const auto it = on_bisector.find(&*h);
+      if (it != on_bisector.end() && this->has_owner(g) && it->second == this->owner(g)) return ZERO;
+      return this->edge_sign(ps, h, g, cache);
+    };
     std::vector<Face_handle> f;
     std::set<Face_handle> in_f;
     for (Face_handle g : faces_at(s, boost::none))
@@ -205,7 +230,7 @@ private:
     for (std::size_t i = 0; i < f.size(); ++i)
       for_each_boundary_halfedge(f[i], [&](Halfedge_handle h) {
         const Face_handle g2 = h->twin()->face();
-        if (searched.count(g2) && !in_f.count(g2) && edge_sign(ps, h, f[i], cache) == NEGATIVE &&
+        if (searched.count(g2) && !in_f.count(g2) && edge_sign(h, f[i]) == NEGATIVE &&
             face_sign(ps, g2, cache) == NEGATIVE) {
           in_f.insert(g2);
           f.push_back(g2);
