@@ -243,6 +243,8 @@ private:
 
     this->sites_.push_back(s);
     taken_.emplace(s.point, n);
+    bisectors_.insert(new_bisectors_.begin(), new_bisectors_.end()); // now of a site
+    new_bisectors_.clear();
     this->invalidate();
     ++stats_.insertions;
     return n;
@@ -271,20 +273,28 @@ private:
   }
 
   // d_a^2 - d_u^2. An insertion asks for the same few bisectors at every edge and vertex it
-  // looks at, and for those of neighbouring sites again in the next insertions: they are kept,
-  // those of the site being inserted until the insertion ends (it may fail), the others for good.
+  // looks at, and for those of neighbouring sites again in the next insertions: they are kept
+  // for good, those of the site being inserted apart until the insertion succeeds.
   const Bisector& bisector(const Paraboloid& a, std::size_t u) const {
     std::map<std::pair<std::size_t, std::size_t>, Bisector>& cache =
         a.index == this->sites_.size() ? new_bisectors_ : bisectors_;
     const auto key = std::make_pair(a.index, u);
     auto it = cache.find(key);
-    if (it == cache.end()) {
-      Bisector b{Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_}), {}};
+    if (it != cache.end()) return it->second;
+    Bisector b;
+    const auto reverse = bisectors_.find(std::make_pair(u, a.index));
+    if (reverse != bisectors_.end()) { // d_a^2 - d_u^2 = -(d_u^2 - d_a^2)
+      for (int i = 0; i < 6; ++i) {
+        b.exact[i] = -reverse->second.exact[i];
+        b.intervals[i] = -reverse->second.intervals[i];
+      }
+    } else {
+      b.exact = Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_});
       b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
-      it = cache.emplace(key, std::move(b)).first;
     }
-    return it->second;
+    return cache.emplace(key, std::move(b)).first->second;
   }
+
 
   // The bisector that the edge of h lies on, if it separates two owners; null for the box
   // sides (segments) and for an edge with one owner on both sides (not left by insert()).
