@@ -295,7 +295,6 @@ private:
     return cache.emplace(key, std::move(b)).first->second;
   }
 
-
   // The bisector that the edge of h lies on, if it separates two owners; null for the box
   // sides (segments) and for an edge with one owner on both sides (not left by insert()).
   const Bisector* edge_bisector(Halfedge_handle h) const {
