@@ -490,6 +490,79 @@ TEST(BisectorConicTraits, ThirdBisectorVanishesAtAVertexWithoutTheExactPath) {
   EXPECT_GT(vertices, 3);
 }
 
+// The common points of the arcs of bisectors (i, j) and (k, l) of the sites s.
+std::vector<Point> vertices_of(const std::vector<Site>& s, int i, int j, int k, int l) {
+  const AV::Bisector_conic_backend<K> backend;
+  const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
+  const K::Iso_rectangle_2 box(KPoint(-4, -4), KPoint(5, 5));
+  auto arcs = [&](int a, int b) {
+    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
+    backend.clip_to_box(bis(s[a], s[b]), box, std::back_inserter(parts));
+    std::vector<Arc> r;
+    for (const auto& p : parts)
+      if (const Arc* c = boost::get<Arc>(&p)) r.push_back(*c);
+    return r;
+  };
+  std::vector<Point> r;
+  for (const Arc& a : arcs(i, j))
+    for (const Arc& b : arcs(k, l))
+      for (const auto& x : intersections(a, b))
+        if (!pt(crossing(x)).x().rational) r.push_back(pt(crossing(x)));
+  return r;
+}
+
+// A Voronoi vertex of sites 0, 1, 2 reached through bisectors (0, 1) and (1, 2), and through
+// (0, 2) and (0, 1): one pencil of conics, so one point without the exact path.
+TEST(BisectorConicTraits, OneVertexThroughTwoPairsOfItsBisectorsWithoutTheExactPath) {
+  int pairs = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const std::vector<Site> s = random_sites(seed, 3);
+    const std::vector<Point> a = vertices_of(s, 0, 1, 1, 2), b = vertices_of(s, 0, 2, 0, 1);
+    EXPECT_EQ(a.size(), b.size()) << "seed " << seed;
+    for (const Point& p : a)
+      for (const Point& q : b) {
+        if (p.x_interval().sup() < q.x_interval().inf() || q.x_interval().sup() < p.x_interval().inf())
+          continue;
+        ++pairs;
+        AV::Bisector_conic_filter::reset_failures();
+        EXPECT_TRUE(p.x().same_pencil(q.x()));
+        EXPECT_EQ(traits.compare_x_2_object()(p, q), CGAL::EQUAL) << "seed " << seed;
+        EXPECT_EQ(traits.compare_xy_2_object()(q, p), CGAL::EQUAL) << "seed " << seed;
+        EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u) << "seed " << seed;
+        AV::Bisector_conic_filter::set_exact_only(true);
+        EXPECT_EQ(traits.compare_xy_2_object()(p, q), CGAL::EQUAL) << "seed " << seed;
+        AV::Bisector_conic_filter::set_exact_only(false);
+        EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
+      }
+  }
+  EXPECT_GT(pairs, 3);
+}
+
+// Moving site 2 by 2^-60 makes a vertex of another pencil, with an x in an overlapping
+// bracket: it must not be taken for the first one.
+TEST(BisectorConicTraits, AVertexOfAnotherPencilIsAnotherPoint) {
+  int pairs = 0;
+  const FT tiny = FT(1) / FT(std::ldexp(1.0, 60));
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::vector<Site> s = random_sites(seed, 3);
+    s.push_back(Site(KPoint(s[2].point.x() + tiny, s[2].point.y()), s[2].metric));
+    const std::vector<Point> a = vertices_of(s, 0, 1, 1, 2), b = vertices_of(s, 0, 1, 1, 3);
+    for (const Point& p : a)
+      for (const Point& q : b) {
+        if (p.x_interval().sup() < q.x_interval().inf() || q.x_interval().sup() < p.x_interval().inf())
+          continue;
+        ++pairs;
+        EXPECT_FALSE(p.x().same_pencil(q.x()));
+        const CGAL::Comparison_result c = traits.compare_x_2_object()(p, q);
+        EXPECT_NE(c, CGAL::EQUAL) << "seed " << seed;
+        AV::Bisector_conic_filter::set_exact_only(true);
+        EXPECT_EQ(traits.compare_x_2_object()(p, q), c) << "seed " << seed;
+        AV::Bisector_conic_filter::set_exact_only(false);
+      }
+  }
+  EXPECT_GT(pairs, 3);
+}
+
 TEST(BisectorConicArrangement, AllBisectorsOfFewSitesMatchAlgebraicTraits) {
   const K::Iso_rectangle_2 box(KPoint(0, 0), KPoint(1, 1));
   for (unsigned seed : {1u, 2u, 3u}) {

@@ -4,6 +4,7 @@
 #define CGAL_LOOSE_ANISOTROPIC_VORONOI_DIAGRAM_2_H
 
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Local_point_location.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Arr_observer.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
@@ -60,6 +61,7 @@ public:
     std::size_t faces_searched = 0; ///< faces in the sets G
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
     std::size_t faces_merged = 0;   ///< faces given to new sites
+    std::size_t walks = 0; ///< point locations not answered by the faces an insertion works in
     double search_seconds = 0, overlay_seconds = 0, merge_seconds = 0; ///< time in the 3 steps
   };
 
@@ -103,6 +105,9 @@ public:
 
 private:
   typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
+  typedef Anisotropic_Voronoi_2::internal::Local_point_location<Base_arrangement,
+                                                                typename Base::Point_location>
+      Local_point_location;
   typedef typename Base::Geom_traits::Conic_coefficients Conic_coefficients;
   typedef Anisotropic_Voronoi_2::internal::Interval_conic Interval_conic;
   struct Bisector { // d_a^2 - d_u^2, exactly and in intervals
@@ -163,7 +168,7 @@ private:
     // Step 1: the faces G that f may meet.
     std::set<Face_handle> searched;
     std::deque<Face_handle> queue;
-    for (Face_handle g : faces_at(s, hint))
+    for (Face_handle g : faces_at(s, hint, *this->pl_))
       if (searched.insert(g).second) queue.push_back(g);
     while (!queue.empty()) {
       const Face_handle g = queue.front();
@@ -192,6 +197,7 @@ private:
     }
     std::vector<Face_handle> touched;
     On_bisector on_bisector;
+    const Local_point_location local(*this->arr_, searched, *this->pl_, &stats_.walks);
     {
       struct Watch { // the observer must not keep pointers to these sets if anything throws
         Split_observer& o;
@@ -207,7 +213,7 @@ private:
                                     std::back_inserter(parts));
         for (const auto& part : parts)
           if (const auto* cv = boost::get<typename Base::Arr_curve_2>(&part)) {
-            CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, *this->pl_);
+            CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, local);
             ++stats_.bisectors;
           }
       }
@@ -225,7 +231,7 @@ private:
     };
     std::vector<Face_handle> f;
     std::set<Face_handle> in_f;
-    for (Face_handle g : faces_at(s, boost::none))
+    for (Face_handle g : faces_at(s, boost::none, local))
       if (in_f.insert(g).second) f.push_back(g);
     for (std::size_t i = 0; i < f.size(); ++i)
       for_each_boundary_halfedge(f[i], [&](Halfedge_handle h) {
@@ -250,13 +256,15 @@ private:
     return n;
   }
 
-  // The bounded faces whose closure contains the point of s: the hint, or by point location
-  // (a hint outside the box cannot hold s).
-  std::vector<Face_handle> faces_at(const Site_2& s, boost::optional<Face_const_handle> hint) const {
+  // The bounded faces whose closure contains the point of s: the hint, or by the point
+  // location pl (a hint outside the box cannot hold s).
+  template <class PL>
+  std::vector<Face_handle> faces_at(const Site_2& s, boost::optional<Face_const_handle> hint,
+                                    const PL& pl) const {
     std::vector<Face_handle> r;
     const std::vector<Face_const_handle> around =
         hint && !(*hint)->is_unbounded() ? std::vector<Face_const_handle>{*hint}
-                                         : this->faces_around(s.point);
+                                         : this->faces_around(s.point, pl);
     for (Face_const_handle f : around)
       if (!f->is_unbounded()) r.push_back(this->arr_->non_const_handle(f));
     return r;

@@ -75,6 +75,10 @@ public:
       if (p.is_identical(q)) return EQUAL;
       const Comparison_result r = internal::bisector_conic::compare(p.x(), q.x());
       if (r != EQUAL) return r;
+      // Two common points of one pencil above a simple root of its resultant: one point.
+      if (!Bisector_conic_filter::exact_only() && p.is_simple_common_point() &&
+          q.is_simple_common_point() && p.x().same_pencil(q.x()))
+        return EQUAL;
       return internal::bisector_conic::compare_y(p.y(), q.y(), p.x());
     }
   };

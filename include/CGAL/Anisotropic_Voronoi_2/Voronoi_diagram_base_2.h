@@ -266,8 +266,10 @@ protected:
     pl_ = std::make_unique<Point_location>(static_cast<Base_arrangement&>(*arr_));
   }
 
-  typename Location::Type locate_exact(const Point_2& p) const {
-    return pl_->locate(backend().point(p.x(), p.y()));
+  typename Location::Type locate_exact(const Point_2& p) const { return locate_exact(p, *pl_); }
+  template <class PL>
+  typename Location::Type locate_exact(const Point_2& p, const PL& pl) const {
+    return pl.locate(backend().point(p.x(), p.y()));
   }
 
   /// Calls f on the face, halfedge or vertex that a location result holds.
@@ -280,10 +282,12 @@ protected:
   }
 
   /// The faces whose closure contains p: the one containing it, or those around the arc or
-  /// vertex it lies on.
-  std::vector<Face_const_handle> faces_around(const Point_2& p) const {
+  /// vertex it lies on (found by pl, a point location of the arrangement).
+  std::vector<Face_const_handle> faces_around(const Point_2& p) const { return faces_around(p, *pl_); }
+  template <class PL>
+  std::vector<Face_const_handle> faces_around(const Point_2& p, const PL& pl) const {
     std::vector<Face_const_handle> r;
-    const typename Location::Type obj = locate_exact(p);
+    const typename Location::Type obj = locate_exact(p, pl);
     if (const Face_const_handle* f = Location::template assign<Face_const_handle>(&obj)) {
       r.push_back(*f);
     } else if (const Halfedge_const_handle* h = Location::template assign<Halfedge_const_handle>(&obj)) {

@@ -74,6 +74,11 @@ class Algebraic_x {
     std::shared_ptr<const Conic_2> f, g;
     Sign sign_at_a;
     mutable boost::optional<Algebraic_real> exact; // computed on first use, shared by copies
+    mutable boost::optional<std::array<Integer, 15>> pencil; // of f and g, on first use
+    const std::array<Integer, 15>& pencil_coordinates() const {
+      if (!pencil) pencil = bisector_conic::pencil_coordinates(*f, *g);
+      return *pencil;
+    }
   };
 
 public:
@@ -88,12 +93,14 @@ public:
   /// The root of p in [a, b]; pre: sign(p(a)) = s_a = -sign(p(b)) != 0, and p' != 0 on [a, b].
   Algebraic_x(std::shared_ptr<const Polynomial_1> p, double a, double b, Sign s_a)
     : interval(a, b), rational(false),
-      root_(std::make_shared<const Root>(Root{std::move(p), nullptr, nullptr, s_a, boost::none})) {}
+      root_(std::make_shared<const Root>(
+          Root{std::move(p), nullptr, nullptr, s_a, boost::none, boost::none})) {}
   /// The same, for p = resultant_y(*f, *g), computed only if asked for.
   Algebraic_x(std::shared_ptr<const Conic_2> f, std::shared_ptr<const Conic_2> g, double a,
               double b, Sign s_a)
     : interval(a, b), rational(false),
-      root_(std::make_shared<const Root>(Root{nullptr, std::move(f), std::move(g), s_a, boost::none})) {}
+      root_(std::make_shared<const Root>(
+          Root{nullptr, std::move(f), std::move(g), s_a, boost::none, boost::none})) {}
 
   /// The exact number (for a certified root, the kernel's root of p in its bracket).
   const Algebraic_real& exact() const {
@@ -130,6 +137,25 @@ public:
   }
   /// The sign of the certified root's polynomial at the bracket's lower end.
   Sign sign_below() const { return root_->sign_at_a; }
+
+  /// The two curves whose resultant this certified root is a simple root of (else null).
+  std::pair<const Conic_2*, const Conic_2*> curves() const {
+    if (!root_ || !root_->f) return {nullptr, nullptr};
+    return {root_->f.get(), root_->g.get()};
+  }
+
+  /// Whether both are certified roots of the resultants of two pairs of curves that span one
+  /// pencil, all four of degree 2 in y. Their resultants are then proportional (at these
+  /// degrees Res(af + bg, cf + dg) = (ad - bc)^2 Res(f, g)), so that the two brackets
+  /// isolate simple roots of one polynomial. This is how a Voronoi vertex of sites u, v, w
+  /// is reached through two pairs of its three bisectors: the third is the sum of the others.
+  bool same_pencil(const Algebraic_x& o) const {
+    const auto a = curves(), b = o.curves();
+    if (!a.first || !b.first) return false;
+    for (const Conic_2* c : {a.first, a.second, b.first, b.second})
+      if (c->degree_in_y() != 2) return false;
+    return root_->pencil_coordinates() == o.root_->pencil_coordinates();
+  }
 
 private:
   // A double approximation by plain bisection, certified by interval signs at two nearby
@@ -317,6 +343,18 @@ inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
     if (a.interval.inf() > b.interval.sup()) return LARGER;
   }
   if (a.rational && b.rational) return CGAL::compare(a.rational_value(), b.rational_value());
+  if (!Bisector_conic_filter::exact_only() && a.same_pencil(b)) {
+    // One polynomial, one simple root in each bracket: equal if one bracket holds the other,
+    // or if the polynomial has certified opposite signs at the ends of their overlap.
+    const Interval &i = a.interval, &j = b.interval;
+    if ((i.inf() >= j.inf() && i.sup() <= j.sup()) || (j.inf() >= i.inf() && j.sup() <= i.sup()))
+      return EQUAL;
+    const auto f = a.curves();
+    const Interval_polynomial r = resultant_y_interval(*f.first, *f.second);
+    const Sign s0 = certified_sign(r, std::max(i.inf(), j.inf())),
+               s1 = certified_sign(r, std::min(i.sup(), j.sup()));
+    if (s0 != ZERO && s1 == -s0) return EQUAL;
+  }
   const Polynomial_1 *pa = a.certified_polynomial(), *pb = b.certified_polynomial();
   if (pa && b.rational) { // a's bracket meets b: where is b in it?
     const Rational& q = b.rational_value();

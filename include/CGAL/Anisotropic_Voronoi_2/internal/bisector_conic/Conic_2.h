@@ -185,6 +185,26 @@ inline bool is_combination(const Conic_2& h, const Conic_2& f, const Conic_2& g)
   return h == f; // f and g are the same curve (normalised coefficients)
 }
 
+/// The pencil of f and g (distinct curves) by its Pluecker coordinates f_i g_j - f_j g_i, made
+/// primitive with a positive first non-zero one: equal for two pairs iff they span one pencil.
+inline std::array<Integer, 15> pencil_coordinates(const Conic_2& f, const Conic_2& g) {
+  std::array<Integer, 15> r;
+  Integer content(0);
+  for (int i = 0, k = 0; i < 6; ++i)
+    for (int j = i + 1; j < 6; ++j, ++k) {
+      r[k] = f[i] * g[j] - f[j] * g[i];
+      mpz_gcd(content.mpz(), content.mpz(), r[k].mpz());
+    }
+  CGAL_precondition(!CGAL::is_zero(content));
+  for (const Integer& z : r)
+    if (!CGAL::is_zero(z)) {
+      if (CGAL::is_negative(z)) content = -content;
+      break;
+    }
+  for (Integer& z : r) z /= content;
+  return r;
+}
+
 /*!
  * A polynomial in x whose real roots contain the x-coordinates of the common points of f and
  * g (their resultant in y, written out for degrees <= 2 in y; CGAL's generic resultant is an

@@ -59,6 +59,12 @@ public:
   /// at a Voronoi vertex of sites u, v, w on the bisectors of (u, v) and (v, w), the third
   /// bisector d_u^2 - d_w^2 is their sum. (False says nothing.)
   bool vanishes(const Conic_2& h) const { return rep_->f && is_combination(h, *rep_->f, *rep_->g); }
+  /// Whether this is the common point of its two curves above its x, a certified simple root
+  /// of their resultant (as `Intersect_2` makes it): then the only common point there.
+  bool is_simple_common_point() const {
+    const auto c = rep_->x.curves();
+    return rep_->f && c.first == rep_->f.get() && c.second == rep_->g.get();
+  }
   /// The same representation (hence the same point).
   bool is_identical(const Point_2& o) const { return rep_ == o.rep_; }
   std::pair<double, double> to_double() const {

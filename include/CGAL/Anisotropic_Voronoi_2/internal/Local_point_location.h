@@ -1,0 +1,108 @@
+// Point location among a few candidate faces, those an insertion of Section 8 works in, for
+// the left ends of the curves it inserts and for its own site. A walk from the top of the
+// box crosses about sqrt(n) faces; the candidates hold the point in almost every case, and
+// the walk answers the rest.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LOCAL_POINT_LOCATION_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LOCAL_POINT_LOCATION_H
+
+#include <CGAL/Arr_point_location_result.h>
+
+#include <cstddef>
+#include <set>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+
+/*!
+ * A model of CGAL's `ArrangementPointLocation_2` (`locate()` only) that first tests the
+ * bounded faces of `candidates` and calls `fallback` when none of them holds the point in its
+ * closure. A face holds p in its interior iff a vertical ray up from p crosses its boundary
+ * an odd number of times, counting an arc if p's x is in the half-open range [left, right)
+ * of its ends and p is below it: a ray through a vertex then counts the arcs that leave it
+ * to the right, which is right whether the boundary crosses the ray there or only touches it;
+ * vertical arcs count for nothing, and an arc with the face on both sides counts twice. All
+ * tests are the arrangement traits' exact predicates.
+ */
+template <class Arrangement, class Fallback>
+class Local_point_location {
+  typedef Arr_point_location_result<Arrangement> Result;
+  typedef typename Arrangement::Face_handle Face_handle;
+  typedef typename Arrangement::Face_const_handle Face_const_handle;
+  typedef typename Arrangement::Halfedge_const_handle Halfedge_const_handle;
+  typedef typename Arrangement::Vertex_const_handle Vertex_const_handle;
+
+public:
+  typedef typename Arrangement::Point_2 Point_2;
+  typedef typename Result::Type result_type;
+
+  /// `candidates` is read at every call (it may grow between calls); `fallbacks`, if given,
+  /// counts the calls that the fallback answered.
+  Local_point_location(const Arrangement& arr, const std::set<Face_handle>& candidates,
+                       const Fallback& fallback, std::size_t* fallbacks = nullptr)
+    : arr_(arr), candidates_(candidates), fallback_(fallback), fallbacks_(fallbacks) {}
+
+  result_type locate(const Point_2& p) const {
+    for (Face_const_handle f : candidates_) {
+      if (f->is_unbounded()) continue;
+      result_type r;
+      if (holds(f, p, r)) return r;
+    }
+    if (fallbacks_) ++*fallbacks_;
+    return fallback_.locate(p);
+  }
+
+private:
+  // Whether the closure of f holds p; r is then p's face, arc or vertex.
+  bool holds(Face_const_handle f, const Point_2& p, result_type& r) const {
+    const auto& traits = *arr_.geometry_traits();
+    const auto cmp_x = traits.compare_x_2_object();
+    const auto cmp_xy = traits.compare_xy_2_object();
+    const auto cmp_y_at_x = traits.compare_y_at_x_2_object();
+    const auto is_vertical = traits.is_vertical_2_object();
+    for (auto v = f->isolated_vertices_begin(); v != f->isolated_vertices_end(); ++v)
+      if (cmp_xy(p, v->point()) == EQUAL) {
+        r = Result::make_result(Vertex_const_handle(v));
+        return true;
+      }
+    bool inside = false, on_boundary = false;
+    auto visit = [&](Halfedge_const_handle h) {
+      const bool forward = h->direction() == ARR_LEFT_TO_RIGHT;
+      const Vertex_const_handle left = forward ? h->source() : h->target();
+      const Vertex_const_handle right = forward ? h->target() : h->source();
+      const Comparison_result cl = cmp_x(p, left->point());
+      if (cl == SMALLER) return;
+      const Comparison_result cr = cmp_x(p, right->point());
+      if (cr == LARGER) return;
+      const Comparison_result c = cmp_y_at_x(p, h->curve());
+      if (c == EQUAL) {
+        on_boundary = true;
+        if (cmp_xy(p, left->point()) == EQUAL) r = Result::make_result(left);
+        else if (cmp_xy(p, right->point()) == EQUAL) r = Result::make_result(right);
+        else r = Result::make_result(h);
+        return;
+      }
+      if (c == SMALLER && cr == SMALLER && !is_vertical(h->curve())) inside = !inside;
+    };
+    auto ccb = [&](typename Arrangement::Ccb_halfedge_const_circulator c) {
+      const auto start = c;
+      do visit(c); while (!on_boundary && ++c != start);
+    };
+    ccb(f->outer_ccb());
+    for (auto it = f->inner_ccbs_begin(); !on_boundary && it != f->inner_ccbs_end(); ++it) ccb(*it);
+    if (on_boundary) return true;
+    if (inside) r = Result::make_result(f);
+    return inside;
+  }
+
+  const Arrangement& arr_;
+  const std::set<Face_handle>& candidates_;
+  const Fallback& fallback_;
+  std::size_t* fallbacks_;
+};
+
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif
