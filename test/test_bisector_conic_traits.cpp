@@ -390,6 +390,43 @@ TEST(CertifiedRoots, EqualityWithoutTheKernel) {
   EXPECT_GT(AV::Bisector_conic_filter::failures(), 0u);
 }
 
+// Polynomial evaluation, conic values and branches compute in Interval_nt<false> under an
+// Upward_rounding: their enclosures must hold in whatever rounding mode the caller left, and
+// that mode must come back.
+TEST(CertifiedRoots, EnclosuresHoldInEveryRoundingMode) {
+  namespace B = AV::internal::bisector_conic;
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> D(-1000000, 1000000);
+  int misses = 0, changed = 0, branches = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
+    for (int k = 0; k < 1000; ++k) {
+      std::array<Z, 6> c;
+      for (Z& z : c) z = Z(D(rng));
+      if (c[2] == 0) c[2] = 1;
+      const Conic f(c);
+      const Q x(D(rng), 3 * 1000000), y(D(rng), 7 * 1000000);
+      const B::Interval ix = B::to_ia(x), iy = B::to_ia(y);
+      // c y^2 + y1(x) y + y0(x), over the scale 2^k of f's intervals: compare signs only
+      const Q value = Q(f[2]) * y * y + B::evaluate(f.y1(), x) * y + B::evaluate(f.y0(), x);
+      const Q y0 = B::evaluate(f.y0(), x), disc = B::evaluate(f.disc(), x);
+      CGAL::FPU_set_cw(mode);
+      const B::Interval v = f.value(ix, iy), p = B::evaluate(B::to_ia(f.y0()), ix);
+      const B::Interval up = B::Y_formula(std::make_shared<const Conic>(c), 1)(ix);
+      if (CGAL::FPU_get_cw() != mode) ++changed;
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      if ((value > 0 && !(v.sup() > 0)) || (value < 0 && !(v.inf() < 0))) ++misses;
+      if (!(Q(p.inf()) <= y0 && y0 <= Q(p.sup()))) ++misses;
+      if (disc > 0) { // the upper branch satisfies the conic: f(x, y) = 0 inside its enclosure
+        ++branches;
+        const B::Interval at = f.value(ix, up);
+        if (!(at.inf() <= 0 && at.sup() >= 0)) ++misses;
+      }
+    }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(changed, 0);
+  EXPECT_GT(branches, 100);
+}
+
 TEST(CertifiedRoots, HugeCoefficientsStayInTheFilter) {
   // 2^1100 (x^2 + y^2) - (2^1100 + 1) = 0: a circle of radius just above 1 whose primitive
   // coefficients overflow doubles. Scaled intervals keep every decision in the filter.

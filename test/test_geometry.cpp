@@ -210,6 +210,30 @@ TEST(Termination, InputAngleConditionMatchesDoubleAngles) {
 // The search of the loose diagram asks whether g < 0 somewhere on a curve inside a box.
 // On the unit circle near (0.7, 0.7), x + y >= 1.4 in the box [0.6, 0.8]^2 although the
 // box has corners where x + y = 1.2: only the curve's part of the box counts.
+// The filters compute in Interval_nt<false> under an Upward_rounding: their enclosures must
+// hold in whatever rounding mode the caller left, and that mode must come back.
+TEST(ArcBounds, EnclosuresHoldInEveryRoundingMode) {
+  namespace I = AV::internal;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-10, 10);
+  int misses = 0, changed = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
+    for (int k = 0; k < 2000; ++k) {
+      std::array<FT, 6> f;
+      for (FT& c : f) c = FT(U(rng)) / 3;
+      const I::Interval_conic fi = I::interval_conic(f);
+      const double x = U(rng), y = U(rng);
+      const FT X(x), Y(y), exact = f[0] * X * X + f[1] * X * Y + f[2] * Y * Y + f[3] * X + f[4] * Y + f[5];
+      CGAL::FPU_set_cw(mode);
+      const I::Interval v = I::evaluate(fi, I::Interval_box{I::Interval(x), I::Interval(y)});
+      if (CGAL::FPU_get_cw() != mode) ++changed;
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      if (!(FT(v.inf()) <= exact && exact <= FT(v.sup()))) ++misses;
+    }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(changed, 0);
+}
+
 TEST(ArcBounds, NegativeOnTheCurveInsideABox) {
   using AV::internal::Interval;
   const AV::internal::Interval_conic circle = {{1, 0, 1, 0, 0, -1}};

@@ -2,6 +2,7 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_ARC_BOUNDS_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_ARC_BOUNDS_H
 
+#include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
@@ -41,12 +42,15 @@ Interval_conic interval_conic(const Coefficients& f) {
 /// that the large terms of a small box do not cancel badly:
 /// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2.
 inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
+  typedef Fast_interval I;
+  const Upward_rounding upward;
   const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
-  const Interval X(x0), Y(y0), dx = b.x - X, dy = b.y - Y;
-  const Interval &A = f[0], &B = f[1], &C = f[2], &D = f[3], &E = f[4], &F = f[5];
-  const Interval value = A * X * X + B * X * Y + C * Y * Y + D * X + E * Y + F;
-  const Interval fx = 2 * A * X + B * Y + D, fy = B * X + 2 * C * Y + E;
-  return value + fx * dx + fy * dy + A * square(dx) + B * dx * dy + C * square(dy);
+  const I X(x0), Y(y0), dx = fast(b.x) - X, dy = fast(b.y) - Y;
+  const I A = fast(f[0]), B = fast(f[1]), C = fast(f[2]), D = fast(f[3]), E = fast(f[4]),
+          F = fast(f[5]);
+  const I value = A * X * X + B * X * Y + C * Y * Y + D * X + E * Y + F;
+  const I fx = 2 * A * X + B * Y + D, fy = B * X + 2 * C * Y + E;
+  return safe(value + fx * dx + fy * dy + A * square(dx) + B * dx * dy + C * square(dy));
 }
 
 /*!
@@ -57,6 +61,7 @@ inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
  */
 inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
                                const Interval_box& b, int depth = 10, int budget = 64) {
+  const Upward_rounding upward; // once for all the evaluations
   std::vector<std::pair<Interval_box, int>> todo = {{b, 0}};
   while (!todo.empty()) {
     const Interval_box c = todo.back().first;

@@ -232,6 +232,7 @@ inline bool newton_bracket(const std::vector<Interval>& v, const std::vector<Int
 inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, double hi,
                                    std::vector<std::tuple<double, double, Sign>>& out) {
   if (v.size() < 2 || !(lo <= hi)) return false;
+  const Upward_rounding upward; // once for all the evaluations
   std::vector<Interval> dv;
   for (std::size_t i = 1; i < v.size(); ++i) dv.push_back(double(i) * v[i]);
   struct Piece { double a, b; Sign sa, sb; };

@@ -3,6 +3,7 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_CONIC_2_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_CONIC_2_H
 
+#include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
 #include <CGAL/Interval_nt.h>
@@ -59,10 +60,13 @@ struct Interval_polynomial : std::vector<Interval> {
   explicit Interval_polynomial(std::size_t n) : std::vector<Interval>(n, Interval(0)) {}
   friend Interval_polynomial operator*(const Interval_polynomial& a, const Interval_polynomial& b) {
     if (a.empty() || b.empty()) return {};
-    Interval_polynomial r(a.size() + b.size() - 1);
+    const Upward_rounding upward;
+    std::vector<Fast_interval> r(a.size() + b.size() - 1, Fast_interval(0));
     for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-    return r;
+      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += fast(a[i]) * fast(b[j]);
+    Interval_polynomial p;
+    for (const Fast_interval& c : r) p.push_back(safe(c));
+    return p;
   }
   friend Interval_polynomial operator-(const Interval_polynomial& a, const Interval_polynomial& b) {
     Interval_polynomial r(std::max(a.size(), b.size()));
@@ -80,9 +84,11 @@ struct Interval_polynomial : std::vector<Interval> {
 
 /// Interval Horner evaluation (coefficients by increasing degree).
 inline Interval evaluate(const std::vector<Interval>& p, const Interval& x) {
-  Interval r(0);
-  for (auto it = p.rbegin(); it != p.rend(); ++it) r = r * x + *it;
-  return r;
+  const Upward_rounding upward;
+  const Fast_interval fx = fast(x);
+  Fast_interval r(0);
+  for (auto it = p.rbegin(); it != p.rend(); ++it) r = r * fx + fast(*it);
+  return safe(r);
 }
 inline std::vector<Interval> to_ia(const Polynomial_1& p) {
   std::vector<Interval> r;
@@ -140,14 +146,31 @@ public:
   /// y1^2 - 4 c y0: the branches y = (-y1 +- sqrt(disc)) / 2c exist where it is >= 0.
   const Polynomial_1& disc() const { return disc_; }
 
-  Interval y1(const Interval& x) const { return ik_[1] * x + ik_[4]; }
-  Interval y0(const Interval& x) const { return (ik_[0] * x + ik_[3]) * x + ik_[5]; }
+  Interval y1(const Interval& x) const {
+    const Upward_rounding upward;
+    return safe(y1(fast(x)));
+  }
+  Interval y0(const Interval& x) const {
+    const Upward_rounding upward;
+    return safe(y0(fast(x)));
+  }
   Interval disc(const Interval& x) const {
-    const Interval t = y1(x);
-    return t * t - 4 * ik_[2] * y0(x);
+    const Upward_rounding upward;
+    return safe(disc(fast(x)));
   }
   Interval value(const Interval& x, const Interval& y) const {
-    return (ik_[2] * y + y1(x)) * y + y0(x);
+    const Upward_rounding upward;
+    const Fast_interval fy = fast(y);
+    return safe((fast(ik_[2]) * fy + y1(fast(x))) * fy + y0(fast(x)));
+  }
+  /// The same, while an Upward_rounding is alive.
+  Fast_interval y1(const Fast_interval& x) const { return fast(ik_[1]) * x + fast(ik_[4]); }
+  Fast_interval y0(const Fast_interval& x) const {
+    return (fast(ik_[0]) * x + fast(ik_[3])) * x + fast(ik_[5]);
+  }
+  Fast_interval disc(const Fast_interval& x) const {
+    const Fast_interval t = y1(x);
+    return t * t - 4 * fast(ik_[2]) * y0(x);
   }
   /// The interval polynomials c, y1 and y0 (scaled as interval()).
   Interval_polynomial y2_interval() const { return {ik_[2]}; }
@@ -235,6 +258,7 @@ inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
 inline Interval_polynomial resultant_y_interval(const Conic_2& f, const Conic_2& g) {
   const int m = f.degree_in_y(), n = g.degree_in_y();
   if (m == 0 || n == 0) return {};
+  const Upward_rounding upward; // once for all the operations
   Interval_polynomial r = resultant_y(m, n, f.y2_interval(), f.y1_interval(), f.y0_interval(),
                                       g.y2_interval(), g.y1_interval(), g.y0_interval());
   while (!r.empty() && r.back().inf() == 0 && r.back().sup() == 0) r.pop_back();

@@ -41,10 +41,12 @@ public:
   /// An enclosure of y over the x-interval (unbounded where the branch has a pole there).
   Interval operator()(const Interval& x) const {
     if (!conic_) return to_ia(value_);
-    if (branch_ == 0) return -conic_->y0(x) / conic_->y1(x);
-    const Interval d = conic_->disc(x);
-    const Interval r = d.sup() <= 0 ? Interval(0) : CGAL::sqrt(d); // sqrt clamps at 0 below
-    return (-conic_->y1(x) + branch_ * r) / (2 * conic_->interval(2));
+    const Upward_rounding upward;
+    const Fast_interval fx = fast(x);
+    if (branch_ == 0) return safe(-conic_->y0(fx) / conic_->y1(fx));
+    const Fast_interval d = conic_->disc(fx);
+    const Fast_interval r = d.sup() <= 0 ? Fast_interval(0) : CGAL::sqrt(d); // clamps at 0 below
+    return safe((-conic_->y1(fx) + branch_ * r) / (2 * fast(conic_->interval(2))));
   }
 
   /// y = (u + s sqrt(w)) / v.

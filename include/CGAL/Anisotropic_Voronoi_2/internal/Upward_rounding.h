@@ -1,0 +1,44 @@
+// Fast interval arithmetic for the hot loops of the interval filters. CGAL's Interval_nt<true>
+// sets and restores the rounding mode at every operation, which costs about nine times the
+// arithmetic itself (measured here on polynomial evaluation); Interval_nt<false> does not, and
+// is correct only while the rounding mode is upward.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_UPWARD_ROUNDING_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_UPWARD_ROUNDING_H
+
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+
+/// Interval arithmetic for use only while an Upward_rounding is alive. Values of this type
+/// never leave the function that made them: they are converted to and from Interval_nt<true>
+/// (by `fast` and `safe`) at its boundary.
+typedef Interval_nt<false> Fast_interval;
+
+/// Sets the rounding mode upward for its lifetime, if it is not upward already: a nested one
+/// costs a read of the control register, not a switch.
+class Upward_rounding {
+public:
+  Upward_rounding() : old_(FPU_get_cw()) {
+    if (old_ != CGAL_FE_UPWARD) FPU_set_cw(CGAL_FE_UPWARD);
+  }
+  ~Upward_rounding() {
+    if (old_ != CGAL_FE_UPWARD) FPU_set_cw(old_);
+  }
+  Upward_rounding(const Upward_rounding&) = delete;
+  Upward_rounding& operator=(const Upward_rounding&) = delete;
+
+private:
+  FPU_CW_t old_;
+};
+
+inline Fast_interval fast(const Interval_nt<true>& i) { return Fast_interval(i.inf(), i.sup()); }
+inline Interval_nt<true> safe(const Fast_interval& i) { return Interval_nt<true>(i.inf(), i.sup()); }
+
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif
