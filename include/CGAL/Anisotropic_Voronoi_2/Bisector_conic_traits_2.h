@@ -32,7 +32,9 @@ namespace Anisotropic_Voronoi_2 {
  * its conic between two points, or a vertical segment. Every predicate first compares cached
  * interval enclosures; only when they overlap does it decide exactly: two roots in
  * overlapping brackets are equal iff a common factor of their polynomials changes sign on the
- * overlap, comparisons of y at one x become signs of integer polynomials at the root, and
+ * overlap (without any exact polynomial when both pairs of curves span one pencil, as two
+ * pairs of the three bisectors of a Voronoi vertex do), comparisons of y at one x become
+ * signs of integer polynomials at the root, and
  * what remains goes to the kernel (`Compare_1`, `Sign_at_1`). No double is trusted.
  * `Bisector_conic_filter` switches the filter off and counts its failures.
  *
