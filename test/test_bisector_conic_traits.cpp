@@ -117,6 +117,28 @@ TEST(BisectorConicTraits, MakeXMonotoneCircle) {
   EXPECT_EQ(arcs_of(in_box(circle, Q(-1, 2), -2, Q(1, 2), 2)).size(), 2u);
 }
 
+// Where a branch crosses a side of the box, its y equals the side's exactly, which intervals
+// cannot certify; the point is on the conic, so it is on the branch when the other branch's
+// interval misses the side. The arcs are those of the exact path.
+TEST(BisectorConicTraits, CrossingsOfTheBoxSidesWithoutTheExactPath) {
+  const auto circle = conic(1, 0, 1, 0, 0, -1), ellipse = conic(5, 4, 3, -1, 0, -2);
+  for (const Curve& c : {in_box(circle, -2, Q(1, 2), 2, 2), in_box(circle, Q(-1, 3), Q(-1, 2), 2, Q(2, 3)),
+                         in_box(ellipse, Q(-1, 2), Q(-1, 2), Q(1, 2), Q(1, 2))}) {
+    AV::Bisector_conic_filter::reset_failures();
+    const std::vector<Arc> filtered = arcs_of(c);
+    EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u);
+    AV::Bisector_conic_filter::set_exact_only(true);
+    const std::vector<Arc> exact = arcs_of(c);
+    AV::Bisector_conic_filter::set_exact_only(false);
+    EXPECT_GE(filtered.size(), 1u);
+    ASSERT_EQ(filtered.size(), exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      EXPECT_TRUE(eq(filtered[i].left(), exact[i].left()));
+      EXPECT_TRUE(eq(filtered[i].right(), exact[i].right()));
+    }
+  }
+}
+
 TEST(BisectorConicTraits, MakeXMonotoneHyperbolaAndDegenerateConics) {
   // xy = 1: a graph with a pole at x = 0
   std::vector<Arc> a = arcs_of(in_box(conic(0, 1, 0, 0, 0, -1), -2, -2, 2, 2));

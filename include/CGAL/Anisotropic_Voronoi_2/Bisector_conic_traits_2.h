@@ -334,6 +334,15 @@ private:
       const auto b1 = bbox(c1), b2 = bbox(c2);
       for (int i : {0, 1})
         if (b1[i].sup() < b2[i].inf() || b2[i].sup() < b1[i].inf()) return oi;
+      // A common point lies in both boxes, where both supports vanish: most pairs that a
+      // zone traversal asks about end here, without a resultant.
+      const internal::Interval_box common{
+          Interval((std::max)(b1[0].inf(), b2[0].inf()), (std::min)(b1[0].sup(), b2[0].sup())),
+          Interval((std::max)(b1[1].inf(), b2[1].inf()), (std::min)(b1[1].sup(), b2[1].sup()))};
+      for (const X_monotone_curve_2* c : {&c1, &c2}) {
+        const Interval v = c->support()->value_on(common);
+        if (v.inf() > 0 || v.sup() < 0) return oi;
+      }
     }
     auto overlap = [&](const X_monotone_curve_2& base) {
       const Point_2& lo = cxy(c1.left(), c2.left()) == LARGER ? c1.left() : c2.left();
@@ -503,12 +512,23 @@ private:
       }
       return Point_2(x, y);
     };
+    // At a crossing x of the level y = c, (x, c) is on g: on the one branch if there is one,
+    // else on branch s when the other branch's interval misses c (no exact test needed).
+    auto crosses = [&](int s, const Y_formula& level, const Algebraic_x& x) {
+      const Y_formula y(g, s);
+      if (!Bisector_conic_filter::exact_only()) {
+        if (branches.size() == 1) return true;
+        const Interval c = level(x.interval), other = Y_formula(g, -s)(x.interval);
+        if (other.sup() < c.inf() || other.inf() > c.sup()) return true;
+      }
+      return cmp_y(y, level, x) == EQUAL;
+    };
     for (int s : branches) {
       const Y_formula y(g, s);
       std::vector<Algebraic_x> xs = base;
       for (int i : {0, 1})
         for (const Algebraic_x& x : crossings[i])
-          if (cmp_y(y, i == 0 ? bottom : top, x) == EQUAL) xs.push_back(x);
+          if (crosses(s, i == 0 ? bottom : top, x)) xs.push_back(x);
       std::sort(xs.begin(), xs.end(),
                 [](const Algebraic_x& a, const Algebraic_x& b) { return cmp(a, b) == SMALLER; });
       xs.erase(std::unique(xs.begin(), xs.end(),

@@ -402,12 +402,12 @@ inline Rational rational_between(const Algebraic_x& a, const Algebraic_x& b) {
 inline Sign sign_at(const Polynomial_1& p, const Algebraic_x& x) {
   if (CGAL::is_zero(p)) return ZERO;
   if (p.degree() == 0) return CGAL::sign(p[0]);
-  if (x.rational) return CGAL::sign(evaluate(p, x.rational_value()));
   if (!Bisector_conic_filter::exact_only()) {
     const Interval v = evaluate(scaled_intervals(p), x.interval);
     if (v.inf() > 0) return POSITIVE;
     if (v.sup() < 0) return NEGATIVE;
   }
+  if (x.rational) return CGAL::sign(evaluate(p, x.rational_value()));
   if (const Polynomial_1* q = x.certified_polynomial()) {
     const Polynomial_1 g = common_factor(p, *q);
     if (g.degree() > 0) {

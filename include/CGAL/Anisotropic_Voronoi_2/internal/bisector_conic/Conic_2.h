@@ -4,6 +4,7 @@
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_CONIC_2_H
 
 #include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
 #include <CGAL/Interval_nt.h>
@@ -163,6 +164,8 @@ public:
     const Fast_interval fy = fast(y);
     return safe((fast(ik_[2]) * fy + y1(fast(x))) * fy + y0(fast(x)));
   }
+  /// An enclosure of the polynomial (scaled as interval()) over a box.
+  Interval value_on(const Interval_box& b) const { return internal::evaluate(ik_, b); }
   /// The same, while an Upward_rounding is alive.
   Fast_interval y1(const Fast_interval& x) const { return fast(ik_[1]) * x + fast(ik_[4]); }
   Fast_interval y0(const Fast_interval& x) const {
