@@ -199,6 +199,20 @@ TEST(Loose, MesherLikeOrder) {
   }
 }
 
+// In a spatial order most sites lie in or near the face of the site before it (Morton order
+// jumps now and then), and the left ends of the inserted bisectors in or beside the faces
+// searched: point location seldom walks from the top of the box (it did 1.2 times per
+// insertion before it looked around its candidates).
+TEST(Loose, SpatialOrderSeldomWalks) {
+  std::vector<Site> s = AV::jittered_grid_sites<K>(144, 11);
+  AV::reorder_sites(s, true, 11);
+  Loose d(unit);
+  for (const Site& v : s) d.insert(v);
+  EXPECT_LE(d.statistics().walks, s.size() / 4);
+  expect_loose_definition(d);
+  expect_agrees_with_true_diagram(d, 11);
+}
+
 TEST(Loose, StartsFromTheTrueDiagram) {
   const std::vector<Site> s = AV::random_sites<K>(12, 7, 10);
   const Diagram t(s.begin(), s.begin() + 6, unit);

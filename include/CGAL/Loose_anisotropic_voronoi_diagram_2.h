@@ -61,7 +61,7 @@ public:
     std::size_t faces_searched = 0; ///< faces in the sets G
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
     std::size_t faces_merged = 0;   ///< faces given to new sites
-    std::size_t walks = 0; ///< point locations not answered by the faces an insertion works in
+    std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
     double search_seconds = 0, overlay_seconds = 0, merge_seconds = 0; ///< time in the 3 steps
   };
 
@@ -121,11 +121,20 @@ private:
   // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
   // curves touch (a curve may also dangle in a face without splitting it), and the edges that
   // the bisector of the new site and `owner` is made of, pieces split from them included.
+  // Keeps `recent`, a face at the last inserted site, valid through the merges of faces.
   struct Split_observer : Arr_observer<Base_arrangement> {
     std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
     std::vector<Face_handle>* touched = nullptr;
     On_bisector* on_bisector = nullptr;
     std::size_t owner = 0;
+    std::set<Face_handle> recent; // none or one face
+    bool merging_recent = false;
+    void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
+      merging_recent = recent.count(f1) || recent.count(f2);
+    }
+    void after_merge_face(Face_handle f) override {
+      if (merging_recent) recent = {f};
+    }
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
       if (searched && searched->count(f)) searched->insert(nf);
@@ -168,7 +177,8 @@ private:
     // Step 1: the faces G that f may meet.
     std::set<Face_handle> searched;
     std::deque<Face_handle> queue;
-    for (Face_handle g : faces_at(s, hint, *this->pl_))
+    const Local_point_location near_recent(*this->arr_, observer_.recent, *this->pl_, &stats_.walks);
+    for (Face_handle g : faces_at(s, hint, near_recent))
       if (searched.insert(g).second) queue.push_back(g);
     while (!queue.empty()) {
       const Face_handle g = queue.front();
@@ -244,6 +254,7 @@ private:
       });
     for (Face_handle g : f) g->set_data(ps);
     stats_.faces_merged += f.size();
+    observer_.recent = {f.front()};
     remove_redundant(searched, touched);
     stats_.merge_seconds += lap(t);
 

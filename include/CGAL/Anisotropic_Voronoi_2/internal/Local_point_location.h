@@ -1,7 +1,8 @@
-// Point location among a few candidate faces, those an insertion of Section 8 works in, for
-// the left ends of the curves it inserts and for its own site. A walk from the top of the
-// box crosses about sqrt(n) faces; the candidates hold the point in almost every case, and
-// the walk answers the rest.
+// Point location among a few candidate faces and the faces around them, for the points an
+// insertion of Section 8 looks for: its own site (near the site inserted before it in
+// mesh-like sequences) and the left ends of the curves it inserts (in or beside the faces it
+// works in). A walk from the top of the box crosses about sqrt(n) faces; the candidates and
+// their neighbours hold the point in almost every case, and the walk answers the rest.
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LOCAL_POINT_LOCATION_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LOCAL_POINT_LOCATION_H
 
@@ -9,14 +10,16 @@
 
 #include <cstddef>
 #include <set>
+#include <vector>
 
 namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
 namespace internal {
 
 /*!
- * A model of CGAL's `ArrangementPointLocation_2` (`locate()` only) that first tests the
- * bounded faces of `candidates` and calls `fallback` when none of them holds the point in its
+ * A model of CGAL's `ArrangementPointLocation_2` (`locate()` only) that tests the bounded
+ * faces of `candidates`, then their neighbours across edges ring by ring, up to
+ * `max_extra_faces` more faces, and calls `fallback` when none of them holds the point in its
  * closure. A face holds p in its interior iff a vertical ray up from p crosses its boundary
  * an odd number of times, counting an arc if p's x is in the half-open range [left, right)
  * of its ends and p is below it: a ray through a vertex then counts the arcs that leave it
@@ -39,20 +42,42 @@ public:
   /// `candidates` is read at every call (it may grow between calls); `fallbacks`, if given,
   /// counts the calls that the fallback answered.
   Local_point_location(const Arrangement& arr, const std::set<Face_handle>& candidates,
-                       const Fallback& fallback, std::size_t* fallbacks = nullptr)
-    : arr_(arr), candidates_(candidates), fallback_(fallback), fallbacks_(fallbacks) {}
+                       const Fallback& fallback, std::size_t* fallbacks = nullptr,
+                       std::size_t max_extra_faces = 32)
+    : arr_(arr), candidates_(candidates), fallback_(fallback), fallbacks_(fallbacks),
+      max_extra_(max_extra_faces) {}
 
   result_type locate(const Point_2& p) const {
-    for (Face_const_handle f : candidates_) {
-      if (f->is_unbounded()) continue;
-      result_type r;
-      if (holds(f, p, r)) return r;
+    std::set<Face_const_handle> seen(candidates_.begin(), candidates_.end());
+    const std::size_t limit = seen.size() + max_extra_;
+    std::vector<Face_const_handle> ring(seen.begin(), seen.end()), next;
+    while (!ring.empty()) {
+      for (Face_const_handle f : ring) {
+        result_type r;
+        if (!f->is_unbounded() && holds(f, p, r)) return r;
+      }
+      next.clear();
+      for (Face_const_handle f : ring)
+        for_each_neighbour(f, [&](Face_const_handle g) {
+          if (seen.size() < limit && !g->is_unbounded() && seen.insert(g).second) next.push_back(g);
+        });
+      ring.swap(next);
     }
     if (fallbacks_) ++*fallbacks_;
     return fallback_.locate(p);
   }
 
 private:
+  template <class F>
+  static void for_each_neighbour(Face_const_handle f, F visit) {
+    auto ccb = [&](typename Arrangement::Ccb_halfedge_const_circulator c) {
+      const auto start = c;
+      do visit(c->twin()->face()); while (++c != start);
+    };
+    if (!f->is_unbounded()) ccb(f->outer_ccb());
+    for (auto it = f->inner_ccbs_begin(); it != f->inner_ccbs_end(); ++it) ccb(*it);
+  }
+
   // Whether the closure of f holds p; r is then p's face, arc or vertex.
   bool holds(Face_const_handle f, const Point_2& p, result_type& r) const {
     const auto& traits = *arr_.geometry_traits();
@@ -99,6 +124,7 @@ private:
   const std::set<Face_handle>& candidates_;
   const Fallback& fallback_;
   std::size_t* fallbacks_;
+  std::size_t max_extra_;
 };
 
 } // namespace internal
