@@ -281,9 +281,13 @@ private:
 
   // Inserts a site at p and queues the subsegments it encroaches upon.
   std::size_t insert_site(const Point_2& p, int marker) {
+    return insert_site(p, marker, diagram_->locate_face(p));
+  }
+  // The same, f being the face whose interior holds p (none if p is on an arc or a vertex).
+  std::size_t insert_site(const Point_2& p, int marker,
+                          const boost::optional<typename Diagram::Face_const_handle>& f) {
     const Metric_2 M = traits_.size_metric(p);
     const Site_2 s(p, traits_.diagram_metric(M));
-    const boost::optional<typename Diagram::Face_const_handle> f = diagram_->locate_face(p);
     const std::size_t i = f ? diagram_->insert(s, *f) : diagram_->insert(s);
     size_metric_.push_back(M);
     approx_.push_back(traits_.approximate_site_2_object()(s));
@@ -301,9 +305,11 @@ private:
     // the vertex is gone (a later site took its place) or the rounding left its cells. The
     // coarse rounding is tried first, then the full one.
     const typename Traits::Round_point_2 round = traits_.round_point_2_object();
+    boost::optional<typename Diagram::Face_const_handle> face; // p's, for the insertion
     auto in_cells = [&](const Point_2& p) { // (a backend's box may be loose: p may even leave the box)
       if (diagram_->box().has_on_unbounded_side(p)) return false;
-      const std::vector<std::size_t> at = diagram_->locate(p);
+      face = diagram_->locate_face(p);
+      const std::vector<std::size_t> at = face ? diagram_->owners(*face) : diagram_->locate(p);
       return std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end());
     };
     Point_2 p = round(v.box, std::sqrt(v.key));
@@ -330,7 +336,7 @@ private:
       split(j);
       return true;
     }
-    insert_site(p, 0);
+    insert_site(p, 0, face);
     ++report_.violators_inserted;
     return true;
   }
