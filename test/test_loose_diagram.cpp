@@ -2,6 +2,7 @@
 // insertion, and its definition checked exactly: one home face per site, one owner per face,
 // arcs and vertices on the bisectors of their owners.
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
 
 #include <gtest/gtest.h>
@@ -14,6 +15,8 @@ namespace {
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
 typedef CGAL::Anisotropic_voronoi_diagram_2<K> Diagram;
 typedef CGAL::Loose_anisotropic_voronoi_diagram_2<K> Loose;
+typedef CGAL::Loose_anisotropic_voronoi_diagram_2<K, CGAL::Anisotropic_Voronoi_2::Algebraic_segment_backend<K>>
+    Algebraic_loose;
 typedef Loose::Site_2 Site;
 typedef Loose::Metric_2 Metric;
 typedef K::Point_2 Point;
@@ -211,6 +214,56 @@ TEST(Loose, SpatialOrderSeldomWalks) {
   EXPECT_LE(d.statistics().walks, s.size() / 4);
   expect_loose_definition(d);
   expect_agrees_with_true_diagram(d, 11);
+}
+
+// The vertices as (owners, x, y), sorted; x and y rounded to doubles.
+template <class D>
+std::vector<std::pair<std::vector<std::size_t>, std::pair<double, double>>> vertex_positions(const D& d) {
+  std::vector<std::pair<std::vector<std::size_t>, std::pair<double, double>>> r;
+  for (auto v = d.arrangement().vertices_begin(); v != d.arrangement().vertices_end(); ++v)
+    r.emplace_back(d.owners(typename D::Vertex_const_handle(v)), d.backend().to_double(v->point()));
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+// The insertion sequences of the tests above, on the default (bisector conic) traits and on
+// CGAL's Arr_algebraic_segment_traits_2: the same subdivision, with the same owners at every
+// exact sample point and the same vertices (owners, and positions to 1e-6: the doubles of the
+// two kinds of algebraic points differ by up to 1e-7 in y; vertices lie exactly on the
+// bisectors of their owners, as expect_loose_definition() checks).
+TEST(Loose, SameDiagramWithTheAlgebraicSegmentTraits) {
+  std::vector<std::vector<Site>> inputs = {AV::random_sites<K>(12, 1, 30), AV::random_sites<K>(12, 2, 30),
+                                           AV::random_sites<K>(12, 7, 10),
+                                           AV::jittered_grid_sites<K>(16, 3), AV::jittered_grid_sites<K>(64, 11)};
+  AV::reorder_sites(inputs[3], false, 3);
+  AV::reorder_sites(inputs[4], true, 11);
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    SCOPED_TRACE("input " + std::to_string(k));
+    Loose a(unit);
+    Algebraic_loose b(unit);
+    for (const Site& v : inputs[k]) {
+      a.insert(v);
+      b.insert(v);
+    }
+    expect_loose_definition(a);
+    EXPECT_EQ(a.arrangement().number_of_vertices(), b.arrangement().number_of_vertices());
+    EXPECT_EQ(a.arrangement().number_of_edges(), b.arrangement().number_of_edges());
+    EXPECT_EQ(a.arrangement().number_of_faces(), b.arrangement().number_of_faces());
+    EXPECT_EQ(face_owners(a), face_owners(b));
+    const auto va = vertex_positions(a), vb = vertex_positions(b);
+    ASSERT_EQ(va.size(), vb.size());
+    for (std::size_t i = 0; i < va.size(); ++i) {
+      EXPECT_EQ(va[i].first, vb[i].first);
+      EXPECT_NEAR(va[i].second.first, vb[i].second.first, 1e-6);
+      EXPECT_NEAR(va[i].second.second, vb[i].second.second, 1e-6);
+    }
+    std::mt19937 rng(static_cast<unsigned>(k));
+    std::uniform_int_distribution<int> U(0, 4096);
+    for (int i = 0; i < 2000; ++i) {
+      const Point p = i < 1089 ? Point(FT(i % 33, 32), FT(i / 33, 32)) : Point(FT(U(rng), 4096), FT(U(rng), 4096));
+      ASSERT_EQ(a.locate(p), b.locate(p)) << "at " << p;
+    }
+  }
 }
 
 TEST(Loose, StartsFromTheTrueDiagram) {
