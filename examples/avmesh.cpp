@@ -202,7 +202,10 @@ int run(const Options& o) {
               << "metric:             " << field.name() << (o.normalize ? " (diagram: det-normalised)" : "") << "\n"
               << "backend:            " << Backend::name() << "\n"
               << "sites:              " << r.sites << " (" << r.segment_splits << " segment splits, "
-              << r.violators_inserted << " violators, " << r.vetoed << " vetoed by encroachment)\n"
+              << r.violators_inserted << " violators (" << r.arc_violators << " on arcs), " << r.vetoed
+              << " vetoed by encroachment)\n"
+              << "splits off midpoint: " << r.splits_moved << " (into the encroaching cell), "
+              << r.splits_outside_cells << " (no point of the cell found)\n"
               << "triangles:          " << m.triangles.size() << "\n"
               << "min angle (metric): " << min_angle << " degrees (bound " << o.min_angle << ")\n";
     if (o.max_radius > 0)

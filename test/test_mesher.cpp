@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -233,9 +234,12 @@ TEST(Mesher, MeshIsTheDualOfTheTrueDiagramOfItsSites) {
   }
   for (const auto& t : m.triangles) got.insert(canonical(t));
   EXPECT_EQ(got, expected);
-  // Every Voronoi vertex in Omega is wedged.
-  for (auto v : mesher.diagram().wedge_report().unwedged_vertices)
-    EXPECT_EQ(mesher.domain_side(v->point()), CGAL::ON_UNBOUNDED_SIDE);
+  // Every Voronoi arc (by an interior point) and vertex in Omega is wedged.
+  const auto& d = mesher.diagram();
+  const auto w = d.wedge_report();
+  for (auto e : w.unwedged_arcs)
+    EXPECT_EQ(mesher.domain_side(d.backend().interior_point(e->curve())), CGAL::ON_UNBOUNDED_SIDE);
+  for (auto v : w.unwedged_vertices) EXPECT_EQ(mesher.domain_side(v->point()), CGAL::ON_UNBOUNDED_SIDE);
 }
 
 TEST(Mesher, FreeFunctionGivesTheMesherSMesh) {
@@ -328,6 +332,105 @@ TEST(RefinementTraits, EncroachmentAgreesWithExactSampling) {
   EXPECT_FALSE(encroaches(Site(Point(1, 1), I), a, b)); // touches at (1, 0): not strictly nearer
   EXPECT_TRUE(encroaches(Site(Point(1, 1 - std::ldexp(1.0, -40)), I), a, b));
   EXPECT_FALSE(encroaches(Site(Point(1, 1 + std::ldexp(1.0, -40)), I), a, b));
+}
+
+// Section 9's split point in the encroaching cell, against exact sampling of the subsegment:
+// the parameter returned is the midpoint when that lies in {d_c < d_a, d_c < d_b}; otherwise it
+// lies in that set and no sampled parameter of the set is nearer the midpoint by more than the
+// sampling step and the documented margin (1/4096 of the subsegment).
+TEST(RefinementTraits, SplitPointInTheEncroachingCellIsNearestTheMidpoint) {
+  typedef Traits::Site_2 Site;
+  const Traits traits(constant(1, 0, 1));
+  const auto in_cells = traits.construct_split_parameter_in_cells_2_object();
+  const auto midpoint = traits.construct_split_parameter_2_object();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  auto random_metric = [&] {
+    const double l1 = 1 + 30 * U(rng), l2 = 1 + 30 * U(rng), t = M_PI * U(rng);
+    const double c = std::cos(t), n = std::sin(t);
+    return Metric::from_doubles(l1 * c * c + l2 * n * n, (l1 - l2) * c * n, l1 * n * n + l2 * c * c);
+  };
+  auto d2 = [](const Site& s, const Point& z) { // (z - s)^T M (z - s), written out
+    const FT dx = z.x() - s.point.x(), dy = z.y() - s.point.y();
+    return s.metric.m11() * dx * dx + 2 * s.metric.m12() * dx * dy + s.metric.m22() * dy * dy;
+  };
+  const Point A(0, 0), B(1, 0);
+  const FT ta(1, 4), tb(3, 4); // a subsegment of AB
+  const int N = 1024;
+  int kept = 0, moved = 0, empty = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Site a(Point(ta, 0), random_metric()), b(Point(tb, 0), random_metric());
+    const Site c(Point(FT(0.2 + 0.6 * U(rng)), FT(0.2 * U(rng) - 0.1)), random_metric());
+    auto point_at = [&](const FT& t) { return Point(t, 0); };
+    auto inside = [&](const FT& t) {
+      const Point z = point_at(t);
+      return ta < t && t < tb && d2(c, z) < d2(a, z) && d2(c, z) < d2(b, z);
+    };
+    const FT t0 = midpoint(a, b, ta, tb);
+    const boost::optional<FT> r = in_cells({&c}, a, b, A, B, ta, tb, t0);
+    double nearest = HUGE_VAL; // over the samples in the set, the distance to t0
+    for (int k = 1; k < N; ++k) {
+      const FT t = ta + (tb - ta) * FT(k, N);
+      if (inside(t)) nearest = (std::min)(nearest, std::abs(CGAL::to_double(t - t0)));
+    }
+    if (r) {
+      EXPECT_TRUE(inside(*r)) << "trial " << trial;
+    }
+    if (inside(t0)) {
+      ++kept;
+      EXPECT_TRUE(r && *r == t0) << "trial " << trial;
+    } else if (nearest < HUGE_VAL) {
+      ++moved;
+      ASSERT_TRUE(bool(r)) << "trial " << trial;
+      EXPECT_LE(std::abs(CGAL::to_double(*r - t0)), nearest + 0.5 / N + 0.5 / 4096) << "trial " << trial;
+    } else {
+      ++empty;
+    }
+  }
+  EXPECT_GT(kept, 10);
+  EXPECT_GT(moved, 10);
+  EXPECT_GT(empty, 10);
+}
+
+// Without the determinant normalisation a site whose metric dominates its neighbour's has an
+// elliptic bisector. Here the input vertex c = (0.3, 0.3), measuring five times more finely than
+// the square's corners, starts as an island in the cell of (0, 0): one closed arc, no Voronoi
+// vertex, and the corners' dual (two right triangles) already meets 20 degrees. Only the wedge
+// violators on that arc can bring c into the mesh, as Theorem 7 needs.
+TEST(Mesher, IslandIsRefinedThroughItsUnwedgedArc) {
+  const Field field{[](double x, double y) {
+    const double k = 1 + 24 * std::exp(-((x - 0.3) * (x - 0.3) + (y - 0.3) * (y - 0.3)) / 0.01);
+    return std::array<double, 3>{{k, 0, k}};
+  }};
+  Pslg X = unit_square();
+  X.vertices.push_back(Point(FT(3, 10), FT(3, 10)));
+  Mesher mesher(X, Traits(field, false), Criteria(20), 3000);
+  {
+    const auto& d = mesher.diagram();
+    for (auto v : d.voronoi_vertices()) {
+      const auto o = d.owners(v);
+      EXPECT_FALSE(std::count(o.begin(), o.end(), 4)) << "c is not an island";
+    }
+    const auto unwedged = d.wedge_report().unwedged_arcs;
+    ASSERT_FALSE(unwedged.empty());
+    for (auto e : unwedged) EXPECT_EQ(d.owners(e), (std::vector<std::size_t>{0, 4}));
+  }
+  mesher.refine_mesh();
+  const auto& report = mesher.report();
+  EXPECT_FALSE(report.budget_exhausted);
+  EXPECT_FALSE(report.unresolved);
+  EXPECT_GT(report.arc_violators, 0u);
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, X, FT(1));
+  expect_quality(m, mesher, field, 20, 0);
+  std::set<std::size_t> used;
+  for (const auto& t : m.triangles) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), m.vertices.size()) << "a site is not a vertex of any triangle";
+  const auto& d = mesher.diagram();
+  const auto w = d.wedge_report();
+  for (auto e : w.unwedged_arcs)
+    EXPECT_EQ(mesher.domain_side(d.backend().interior_point(e->curve())), CGAL::ON_UNBOUNDED_SIDE);
+  for (auto v : w.unwedged_vertices) EXPECT_EQ(mesher.domain_side(v->point()), CGAL::ON_UNBOUNDED_SIDE);
 }
 
 // The exact area of Omega by an independent route: a constrained Delaunay triangulation of X

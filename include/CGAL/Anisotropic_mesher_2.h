@@ -13,6 +13,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
 #include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/sample_arc.h>
 
 #include <algorithm>
 #include <array>
@@ -97,6 +98,9 @@ public:
   struct Report {
     std::size_t input_vertices = 0, sites = 0;
     std::size_t segment_splits = 0, violators_inserted = 0, vetoed = 0;
+    std::size_t arc_violators = 0;         ///< of those inserted, wedge violators on arcs
+    std::size_t splits_moved = 0;          ///< split off the midpoint to lie in the encroaching cell
+    std::size_t splits_outside_cells = 0;  ///< no point of the cell found: split at the midpoint
     std::size_t stale_violators = 0;       ///< gone by the time they were treated
     std::size_t rounding_failures = 0;     ///< coarse rounding left the vertex's cells
     bool budget_exhausted = false;         ///< stopped by max_sites
@@ -226,6 +230,7 @@ public:
 
 private:
   typedef typename Diagram::Vertex_const_handle Vertex;
+  typedef typename Diagram::Halfedge_const_handle Halfedge;
   typedef typename Traits::Site_approximation Site_approximation;
 
   struct Subsegment {
@@ -238,6 +243,7 @@ private:
     std::array<Interval_nt<>, 2> box; // around the Voronoi vertex
     std::vector<std::size_t> owners;  // sorted
     double key;                       // squared Euclidean distance to an owner (the size)
+    bool on_arc = false;              // a wedge violator on an arc (else a Voronoi vertex)
   };
 
   bool encroached(const Subsegment& s) const {
@@ -256,8 +262,11 @@ private:
   }
 
   // Splits subsegment i at its rounded anisotropic midpoint, or on a concentric shell around
-  // its end when that end is an input vertex where segments meet and the other end is not.
-  void split(std::size_t i) {
+  // its end when that end is an input vertex where segments meet and the other end is not;
+  // or, when that point is outside, at the point nearest it in the cell of a site that
+  // encroaches upon the subsegment (Section 9): the cell `vetoed` would have (a violator not
+  // inserted), else those of the sites of the diagram.
+  void split(std::size_t i, const Site_2* vetoed = nullptr) {
     Subsegment s = subs_[i];
     const auto& sites = diagram_->sites();
     const Point_2 &A = X_.vertices[X_.segments[s.segment][0]], &B = X_.vertices[X_.segments[s.segment][1]];
@@ -268,6 +277,15 @@ private:
       const double length = std::sqrt(CGAL::to_double(sites[apex].metric.squared_length(B - A)));
       t = traits_.construct_shell_parameter_2_object()(t, a_corner ? s.ta : s.tb, length, s.ta, s.tb);
     }
+    std::vector<const Site_2*> encroaching;
+    if (vetoed) encroaching.push_back(vetoed);
+    else
+      for (std::size_t w = 0; w < sites.size(); ++w)
+        if (w != s.a && w != s.b && encroaches(w, s)) encroaching.push_back(&sites[w]);
+    const boost::optional<FT> in_cell = traits_.construct_split_parameter_in_cells_2_object()(
+        encroaching, sites[s.a], sites[s.b], A, B, s.ta, s.tb, t);
+    if (!in_cell) ++report_.splits_outside_cells;
+    else if (*in_cell != t) ++report_.splits_moved, t = *in_cell;
     const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
     const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
     subs_[i].alive = false;
@@ -333,11 +351,12 @@ private:
       ++report_.vetoed;
       const std::size_t j = encroached_.front();
       encroached_.pop_front();
-      split(j);
+      split(j, &s);
       return true;
     }
     insert_site(p, 0, face);
     ++report_.violators_inserted;
+    if (v.on_arc) ++report_.arc_violators;
     return true;
   }
 
@@ -388,9 +407,48 @@ private:
       x.key = dx * dx + dy * dy;
       found.push_back(x);
     });
+    if (found.empty()) scan_arcs(found);
     std::stable_sort(found.begin(), found.end(),
                      [](const Violator& a, const Violator& b) { return Policy()(a.key, b.key); });
     violators_.assign(found.begin(), found.end());
+  }
+
+  // Wedge violators on the Voronoi arcs in Omega (Section 9), looked for when no Voronoi vertex
+  // is a violator. The paper needs only the elliptic arcs, which bound islands and always have
+  // violators; every arc that is not wedged (decided exactly) is searched here. Where on the arc
+  // is a choice, made in floating point: the sample (internal::sample_arc) farthest outside
+  // wedge(u, v) among those in Omega; none when the unwedged part lies outside Omega. treat()
+  // rounds it and checks exactly that the point lies in a cell of u or v.
+  void scan_arcs(std::vector<Violator>& found) const {
+    for (Halfedge e : diagram_->voronoi_arcs()) {
+      const std::vector<std::size_t> o = diagram_->owners(e);
+      if (o.size() != 2 || diagram_->is_wedged(e)) continue;
+      const auto& u = diagram_->sites()[o[0]];
+      const auto& w = diagram_->sites()[o[1]];
+      const auto lu = wedge_form(u, w), lw = wedge_form(w, u);
+      double deepest = HUGE_VAL;
+      boost::optional<Anisotropic_Voronoi_2::internal::Sample_point> at;
+      for (const auto& q : Anisotropic_Voronoi_2::internal::sample_arc(*diagram_, e)) {
+        const double depth = (std::min)(lu(q), lw(q));
+        if (depth <= 0 && depth < deepest && domain_.side(Point_2(FT(q.first), FT(q.second))) != ON_UNBOUNDED_SIDE)
+          deepest = depth, at = q;
+      }
+      if (!at) continue;
+      const double dx = CGAL::to_double(u.point.x()) - at->first, dy = CGAL::to_double(u.point.y()) - at->second;
+      found.push_back({{{Interval_nt<>(at->first), Interval_nt<>(at->second)}}, o, dx * dx + dy * dy, true});
+    }
+  }
+
+  // (q - v)^T M_v (w - v) / |M_v (w - v)|, in floating point: positive on v's side of
+  // wedge(v, w)'s boundary line through v (Definition 2), and the distance to that line.
+  static auto wedge_form(const Site_2& v, const Site_2& w) {
+    const double x = CGAL::to_double(v.point.x()), y = CGAL::to_double(v.point.y());
+    const double ex = CGAL::to_double(w.point.x()) - x, ey = CGAL::to_double(w.point.y()) - y;
+    const double a = CGAL::to_double(v.metric.m11()) * ex + CGAL::to_double(v.metric.m12()) * ey,
+                 b = CGAL::to_double(v.metric.m12()) * ex + CGAL::to_double(v.metric.m22()) * ey, n = std::hypot(a, b);
+    return [=](const Anisotropic_Voronoi_2::internal::Sample_point& q) {
+      return (a * (q.first - x) + b * (q.second - y)) / n;
+    };
   }
 
   // The criteria's verdict on t. A triangle's vertices and metrics never change, and most

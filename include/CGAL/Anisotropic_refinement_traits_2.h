@@ -11,6 +11,10 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <utility>
+#include <vector>
+
+#include <boost/optional.hpp>
 
 namespace CGAL {
 
@@ -159,6 +163,107 @@ public:
   };
 
   /*!
+   * Section 9 wants a split point z of the subsegment between sites a and b in the cell of a
+   * site c that encroaches upon it, as close to the midpoint as possible. On the subsegment, the
+   * points strictly closer to c than to both a and b (d_c(z) < d_a(z), d_c(z) < d_b(z)) form
+   * that part of Vor(c) wherever a and b are the nearest other sites: on a subsegment that no
+   * site of the diagram encroaches upon, for a vetoed violator c (the cell it would have), and
+   * in general for the union over the encroaching sites c, which is the part of ab outside the
+   * closed cells of a and b.
+   *
+   * The subsegment is [ta, tb] along the input segment AB, its points A + t (B - A). Returns
+   * t0 if its point lies in that set for some c in `cs`; otherwise a parameter near the point of
+   * the set nearest t0: the pieces of the set are found in floating point (two quadratics per
+   * c, in the parameter u = (t - ta)/(tb - ta)), the nearest end moved inside its piece by an
+   * eighth of the piece (at most 1/4096 of the subsegment), rounded to a dyadic grid four times
+   * finer than that, and checked exactly; the centre of a piece is the next candidate. None when
+   * no candidate checks (the set is empty, or thinner than doubles see).
+   */
+  struct Construct_split_parameter_in_cells_2 {
+    boost::optional<FT> operator()(const std::vector<const Site_2*>& cs, const Site_2& a, const Site_2& b,
+                                   const Point_2& A, const Point_2& B, const FT& ta, const FT& tb,
+                                   const FT& t0) const {
+      auto in_cells = [&](const FT& t) {
+        if (!(ta < t && t < tb)) return false;
+        const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
+        const FT da = a.metric.squared_length(z - a.point), db = b.metric.squared_length(z - b.point);
+        for (const Site_2* c : cs) {
+          const FT dc = c->metric.squared_length(z - c->point);
+          if (dc < da && dc < db) return true;
+        }
+        return false;
+      };
+      if (in_cells(t0)) return t0;
+      const double width = CGAL::to_double(tb - ta), u0 = CGAL::to_double(t0 - ta) / width;
+      std::vector<std::pair<double, FT>> candidates; // (distance in u from u0, parameter)
+      auto candidate = [&](double u, double delta) {
+        const int k = -static_cast<int>(std::floor(std::log2(delta * width / 4)));
+        const double t = CGAL::to_double(ta) + u * width;
+        candidates.emplace_back(std::abs(u - u0), FT(std::ldexp(std::round(std::ldexp(t, k)), -k)));
+      };
+      for (const Site_2* c : cs)
+        for (const Piece& p : cell_pieces(*c, a, b)) {
+          const double delta = (std::min)((p.second - p.first) / 8, 1.0 / 4096);
+          if (!(delta > 0)) continue;
+          candidate((std::min)((std::max)(u0, p.first + delta), p.second - delta), delta);
+          candidate(0.5 * (p.first + p.second), delta);
+        }
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const std::pair<double, FT>& x, const std::pair<double, FT>& y) { return x.first < y.first; });
+      for (const auto& c : candidates)
+        if (in_cells(c.second)) return c.second;
+      return boost::none;
+    }
+
+  private:
+    typedef std::pair<double, double> Piece;
+
+    // {u in (0,1) : d_c < d_a and d_c < d_b at a + u (b - a)}, in floating point: with
+    // D = b - a, d_a^2 = u^2 La and d_b^2 = (1-u)^2 Lb, and d_c^2 = Lc u^2 + 2 beta u + gamma.
+    static std::vector<Piece> cell_pieces(const Site_2& c, const Site_2& a, const Site_2& b) {
+      const auto D = b.point - a.point, E = a.point - c.point;
+      const double La = CGAL::to_double(a.metric.squared_length(D)), Lb = CGAL::to_double(b.metric.squared_length(D)),
+                   Lc = CGAL::to_double(c.metric.squared_length(D)), beta = CGAL::to_double(c.metric.inner_product(D, E)),
+                   gamma = CGAL::to_double(c.metric.squared_length(E));
+      return intersection(negative_part(Lc - La, 2 * beta, gamma), negative_part(Lc - Lb, 2 * beta + 2 * Lb, gamma - Lb));
+    }
+
+    // {u in (0,1) : A u^2 + B u + C < 0}.
+    static std::vector<Piece> negative_part(double A, double B, double C) {
+      std::vector<Piece> r;
+      auto add = [&r](double l, double h) {
+        l = (std::max)(l, 0.0), h = (std::min)(h, 1.0);
+        if (l < h) r.emplace_back(l, h);
+      };
+      if (A == 0) {
+        if (B > 0) add(0, -C / B);
+        else if (B < 0) add(-C / B, 1);
+        else if (C < 0) add(0, 1);
+        return r;
+      }
+      const double disc = B * B - 4 * A * C;
+      if (!(disc > 0)) {
+        if (A < 0) add(0, 1);
+        return r;
+      }
+      const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+      const double r1 = (std::min)(q / A, C / q), r2 = (std::max)(q / A, C / q);
+      if (A > 0) add(r1, r2);
+      else add(0, r1), add(r2, 1);
+      return r;
+    }
+
+    static std::vector<Piece> intersection(const std::vector<Piece>& x, const std::vector<Piece>& y) {
+      std::vector<Piece> r;
+      for (const Piece& p : x)
+        for (const Piece& q : y)
+          if ((std::max)(p.first, q.first) < (std::min)(p.second, q.second))
+            r.emplace_back((std::max)(p.first, q.first), (std::min)(p.second, q.second));
+      return r;
+    }
+  };
+
+  /*!
    * Concentric shells (as Ruppert's algorithm and Triangle use them around small input
    * angles): for a subsegment [ta, tb] with one end at the input vertex at parameter `t_apex`,
    * the parameter at a power-of-two distance from that vertex, as it measures (the whole input
@@ -194,6 +299,7 @@ public:
   Approximate_site_2 approximate_site_2_object() const { return {}; }
   Is_encroached_2 is_encroached_2_object() const { return {}; }
   Construct_split_parameter_2 construct_split_parameter_2_object() const { return {}; }
+  Construct_split_parameter_in_cells_2 construct_split_parameter_in_cells_2_object() const { return {}; }
   Construct_shell_parameter_2 construct_shell_parameter_2_object() const { return {}; }
   Round_point_2 round_point_2_object() const { return {}; }
 

@@ -42,6 +42,12 @@ public:
   /// the parameter in (ta, tb), along the input segment, of the point that splits the
   /// subsegment ab (its anisotropic midpoint, rounded to a rational).
   typedef unspecified_type Construct_split_parameter_2;
+  /// Functor: `boost::optional<Kernel::FT> operator()(const std::vector<const Site_2*>& cs, const Site_2& a, const Site_2& b, const Kernel::Point_2& A, const Kernel::Point_2& B, const Kernel::FT& ta, const Kernel::FT& tb, const Kernel::FT& t0)`:
+  /// Section 9's split point in the cell of an encroaching site. The parameter t0 if the point
+  /// A + t0 (B - A) of the subsegment ab (parameters ta, tb along AB) is strictly closer to some
+  /// c in `cs` than to both a and b (checked exactly); else a rational parameter of such a
+  /// point near the one nearest t0; none when it finds no such point.
+  typedef unspecified_type Construct_split_parameter_in_cells_2;
   /// Functor: `Kernel::FT operator()(const Kernel::FT& t, const Kernel::FT& t_apex, double length, const Kernel::FT& ta, const Kernel::FT& tb)`,
   /// the parameter in (ta, tb) of a split point on a concentric shell around the input vertex
   /// at `t_apex` (the input segment has `length` in that vertex's metric), near `t`.
@@ -54,6 +60,7 @@ public:
   Approximate_site_2 approximate_site_2_object() const;
   Is_encroached_2 is_encroached_2_object() const;
   Construct_split_parameter_2 construct_split_parameter_2_object() const;
+  Construct_split_parameter_in_cells_2 construct_split_parameter_in_cells_2_object() const;
   Construct_shell_parameter_2 construct_shell_parameter_2_object() const;
   Round_point_2 round_point_2_object() const;
 };

@@ -180,32 +180,33 @@ public:
   }
 
   /*!
-   * Checks Definition 3 on every Voronoi arc and vertex and lists the orphans. An arc owned by
-   * u and v is wedged iff one interior point is in wedge(u,v) and neither line bounding the
-   * wedge meets its interior; a vertex is wedged iff it lies in the wedge of every pair of its
-   * owners (signs of linear forms at an algebraic point).
+   * Checks Definition 3 on every Voronoi arc and vertex (is_wedged()) and lists the orphans.
    */
   Wedge_report wedge_report() const {
     Wedge_report r;
-    const Backend& b = backend();
-    typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
-    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
-    for (Halfedge_const_handle e : voronoi_arcs()) {
-      const std::vector<std::size_t> o = owners(e);
-      const Arr_point_2 q = b.interior_point(e->curve());
-      bool ok = true;
-      for_each_pair(o, [&](std::size_t i, std::size_t j) {
-        const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
-        ok = ok && in_wedge(sites_[i], sites_[j], q);
-        for (const auto& l : wedge_lines(sites_[i], sites_[j]))
-          ok = ok && !b.line_meets_interior(l, e->curve(), f);
-      });
-      if (!ok) r.unwedged_arcs.push_back(e);
-    }
+    for (Halfedge_const_handle e : voronoi_arcs())
+      if (!is_wedged(e)) r.unwedged_arcs.push_back(e);
     for (Vertex_const_handle v : voronoi_vertices())
       if (!is_wedged(v)) r.unwedged_vertices.push_back(v);
     r.orphans = orphans();
     return r;
+  }
+
+  /// Is every point of the arc e inside wedge(u,v) of its owners u, v: one interior point is,
+  /// and neither line bounding the wedge meets its interior?
+  bool is_wedged(Halfedge_const_handle e) const {
+    const Backend& b = backend();
+    typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
+    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
+    const Arr_point_2 q = b.interior_point(e->curve());
+    bool ok = true;
+    for_each_pair(owners(e), [&](std::size_t i, std::size_t j) {
+      if (!ok || !in_wedge(sites_[i], sites_[j], q)) return void(ok = false);
+      const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
+      for (const auto& l : wedge_lines(sites_[i], sites_[j]))
+        ok = ok && !b.line_meets_interior(l, e->curve(), f);
+    });
+    return ok;
   }
 
   /// Is the point of v inside wedge(u,w) for every pair u, w of its owners?

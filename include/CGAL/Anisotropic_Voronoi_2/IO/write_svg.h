@@ -1,9 +1,10 @@
 // SVG drawing of an anisotropic Voronoi diagram. Drawing only: the exact arcs are sampled in
-// double, nothing here feeds back into the computation.
+// double (internal/sample_arc.h), nothing here feeds back into the computation.
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_IO_WRITE_SVG_H
 #define CGAL_ANISOTROPIC_VORONOI_2_IO_WRITE_SVG_H
 
 #include <CGAL/Anisotropic_Voronoi_2/IO/write_atomically.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/sample_arc.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -147,69 +148,13 @@ public:
   }
 
 private:
-  static constexpr int samples_per_half = 24;
-
   template <class Site>
   static P site_point(const Site& s) {
     return {CGAL::to_double(s.point.x()), CGAL::to_double(s.point.y())};
   }
   P pixel(const P& p) const { return page_.pixel(p); }
-  P point(typename Diagram::Vertex_const_handle v) const {
-    return d_.backend().to_double(v->point());
-  }
-
-  /*!
-   * The curve of h from its source to its target. A Voronoi arc lies on the bisector conic of
-   * its first two owners; its y at a sampled x is the root of the quadratic nearest the
-   * previous sample, marching from an interior point of the arc towards both ends. An
-   * x-monotone arc can only become vertical at an end, where y changes like the square root
-   * of the distance in x: the x steps shrink quadratically towards the ends so that the
-   * samples stay evenly spread along the arc there. Box sides, lines and vertical arcs are
-   * straight.
-   */
-  Ring sample(Halfedge h) const {
-    const P s = point(h->source()), t = point(h->target());
-    const std::vector<std::size_t> o = d_.owners(h);
-    if (d_.on_box_boundary(h) || o.size() < 2 || d_.backend().is_vertical(h->curve()))
-      return {s, t};
-    const auto f = typename Diagram::Geom_traits().construct_bisector_coefficients_2_object()(
-        d_.sites()[o[0]], d_.sites()[o[1]]);
-    if (f[0] == 0 && f[1] == 0 && f[2] == 0) return {s, t}; // equal metrics: a line
-    std::array<double, 6> c;
-    for (int i = 0; i < 6; ++i) c[i] = CGAL::to_double(f[i]);
-    const P q = d_.backend().to_double(d_.backend().interior_point(h->curve()));
-    Ring r = march(c, q, s);
-    std::reverse(r.begin(), r.end());
-    r.push_back(q);
-    const Ring r2 = march(c, q, t);
-    r.insert(r.end(), r2.begin(), r2.end());
-    return r;
-  }
-
-  // Samples from q (excluded) to the end e (included).
-  static Ring march(const std::array<double, 6>& c, const P& q, const P& e) {
-    Ring r;
-    double y = q.second;
-    for (int k = 1; k < samples_per_half; ++k) {
-      const double u = 1 - double(k) / samples_per_half;
-      const double x = e.first + (q.first - e.first) * u * u;
-      y = nearest_root(c, x, y);
-      r.push_back({x, y});
-    }
-    r.push_back(e);
-    return r;
-  }
-
-  // The root in y of c2 y^2 + (c1 x + c4) y + (c0 x^2 + c3 x + c5) nearest to y_prev, by the
-  // cancellation-free formula; a slightly negative discriminant (rounding at a vertical
-  // tangent) counts as zero.
-  static double nearest_root(const std::array<double, 6>& c, double x, double y_prev) {
-    const double A = c[2], B = c[1] * x + c[4], C = (c[0] * x + c[3]) * x + c[5];
-    if (A == 0) return B == 0 ? y_prev : -C / B;
-    const double q = -0.5 * (B + std::copysign(std::sqrt((std::max)(0.0, B * B - 4 * A * C)), B));
-    const double r1 = q / A, r2 = q != 0 ? C / q : r1;
-    return std::abs(r1 - y_prev) <= std::abs(r2 - y_prev) ? r1 : r2;
-  }
+  // The curve of h from its source to its target (drawing only).
+  Ring sample(Halfedge h) const { return CGAL::Anisotropic_Voronoi_2::internal::sample_arc(d_, h); }
 
   // The sampled outer boundary and holes of a face, each a closed ring.
   std::vector<Ring> boundary(Face f) const {
