@@ -78,7 +78,6 @@ rows "$B" --mesh2 0.1 unit_square
 rows "$B" --mesh2 0.01 unit_square
 rows "$B" unit_square:identity:0.1
 rows "$B" unit_square:identity:0.01
-# linear slows to a fraction of a site per second beyond about 1050 sites (RESULTS.md): bounded.
-anisotropic unit_square linear --max-sites 1200
+anisotropic unit_square linear
 anisotropic unit_square hypshock
 anisotropic ugawg_cube_cylinder_z0 polar2 --max-sites 3000

@@ -193,15 +193,18 @@ public:
   }
 
   /// Is every point of the arc e inside wedge(u,v) of its owners u, v: one interior point is,
-  /// and neither line bounding the wedge meets its interior?
+  /// and neither line bounding the wedge meets its interior? (Two sites with the same metric
+  /// M have the line (q - (u+v)/2)^T M (v - u) = 0 as bisector, which the wedge contains.)
   bool is_wedged(Halfedge_const_handle e) const {
     const Backend& b = backend();
     typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
     const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
-    const Arr_point_2 q = b.interior_point(e->curve());
+    boost::optional<Arr_point_2> q;
     bool ok = true;
     for_each_pair(owners(e), [&](std::size_t i, std::size_t j) {
-      if (!ok || !in_wedge(sites_[i], sites_[j], q)) return void(ok = false);
+      if (!ok || sites_[i].metric == sites_[j].metric) return;
+      if (!q) q = b.interior_point(e->curve());
+      if (!in_wedge(sites_[i], sites_[j], *q)) return void(ok = false);
       const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
       for (const auto& l : wedge_lines(sites_[i], sites_[j]))
         ok = ok && !b.line_meets_interior(l, e->curve(), f);
