@@ -439,8 +439,9 @@ private:
     }
   }
 
-  // (q - v)^T M_v (w - v) / |M_v (w - v)|, in floating point: positive on v's side of
-  // wedge(v, w)'s boundary line through v (Definition 2), and the distance to that line.
+  // (q - v)^T M_v (w - v) / |M_v (w - v)| in floating point: the signed Euclidean distance from
+  // q to the line through v that bounds wedge(v, w) (Definition 2), positive on the wedge's
+  // side, so that samples of different arcs compare by how far they leave the wedge.
   static auto wedge_form(const Site_2& v, const Site_2& w) {
     const double x = CGAL::to_double(v.point.x()), y = CGAL::to_double(v.point.y());
     const double ex = CGAL::to_double(w.point.x()) - x, ey = CGAL::to_double(w.point.y()) - y;

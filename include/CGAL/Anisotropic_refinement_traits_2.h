@@ -85,6 +85,34 @@ public:
    * exact, with one comparison of squares for the square root, and decided with intervals
    * first (every answer the filter gives is certain; the rest go to the exact path).
    */
+  /// A site as an array x, y, m11, m12, m22 of exact numbers or intervals.
+  template <class NT>
+  using Site_array = std::array<NT, 5>;
+
+  static Site_array<FT> exact_site(const Site_2& s) {
+    return {{s.point.x(), s.point.y(), s.metric.m11(), s.metric.m12(), s.metric.m22()}};
+  }
+
+  /// Along p(t) = a + t (b - a): g_a = d_w^2 - d_a^2 and g_b = d_w^2 - d_b^2 as coefficients
+  /// {A, B, C} of A t^2 + B t + C, with La = d_a(b)^2 and Lb = d_b(a)^2 (d_a^2 = t^2 La,
+  /// d_b^2 = (1-t)^2 Lb).
+  template <class NT>
+  struct Distance_differences {
+    std::array<NT, 3> ga, gb;
+    NT La, Lb;
+  };
+  template <class NT>
+  static Distance_differences<NT> distance_differences(const Site_array<NT>& w, const Site_array<NT>& a,
+                                                       const Site_array<NT>& b) {
+    auto inner = [](const Site_array<NT>& m, const NT& ux, const NT& uy, const NT& vx, const NT& vy) {
+      return Anisotropic_Voronoi_2::internal::metric_inner(m[2], m[3], m[4], ux, uy, vx, vy);
+    };
+    const NT Dx = b[0] - a[0], Dy = b[1] - a[1], ax = a[0] - w[0], ay = a[1] - w[1];
+    const NT La = inner(a, Dx, Dy, Dx, Dy), Lb = inner(b, Dx, Dy, Dx, Dy);
+    const NT Lw = inner(w, Dx, Dy, Dx, Dy), beta = inner(w, Dx, Dy, ax, ay), gamma = inner(w, ax, ay, ax, ay);
+    return {{{Lw - La, 2 * beta, gamma}}, {{Lw - Lb, 2 * beta + 2 * Lb, gamma - Lb}}, La, Lb};
+  }
+
   struct Is_encroached_2 {
     bool operator()(const Site_2& w, const Site_2& a, const Site_2& b) const {
       const Approximate_site_2 approx;
@@ -99,29 +127,18 @@ public:
           return encroaches(wi, ai, bi);
         } catch (Uncertain_conversion_exception&) {}
       }
-      return encroaches(exact(w), exact(a), exact(b));
+      return encroaches(exact_site(w), exact_site(a), exact_site(b));
     }
 
   private:
-    static std::array<FT, 5> exact(const Site_2& s) {
-      return {{s.point.x(), s.point.y(), s.metric.m11(), s.metric.m12(), s.metric.m22()}};
-    }
-
-    template <class NT>
-    static NT inner(const std::array<NT, 5>& m, const NT& ux, const NT& uy, const NT& vx, const NT& vy) {
-      return Anisotropic_Voronoi_2::internal::metric_inner(m[2], m[3], m[4], ux, uy, vx, vy);
-    }
 
     template <class NT>
     static bool encroaches(const std::array<NT, 5>& w, const std::array<NT, 5>& a, const std::array<NT, 5>& b) {
-      const NT Dx = b[0] - a[0], Dy = b[1] - a[1], ax = a[0] - w[0], ay = a[1] - w[1];
-      const NT La = inner(a, Dx, Dy, Dx, Dy), Lb = inner(b, Dx, Dy, Dx, Dy);
-      const NT Lw = inner(w, Dx, Dy, Dx, Dy), beta = inner(w, Dx, Dy, ax, ay), gamma = inner(w, ax, ay, ax, ay);
-      const NT R = Lb / La; // rho^2
-      // g_a = d_w^2 - d_a^2 on [0, tz] and g_b = d_w^2 - d_b^2 on [tz, 1], as A t^2 + B t + C.
-      const std::array<NT, 3> ga{{Lw - La, 2 * beta, gamma}}, gb{{Lw - Lb, 2 * beta + 2 * Lb, gamma - Lb}};
-      if (sign_at_tz(ga, R) == NEGATIVE) return true; // g_a(tz) = g_b(tz)
-      return dips_below_zero(ga, La, Lb, true) || dips_below_zero(gb, La, Lb, false);
+      const Distance_differences<NT> g = distance_differences(w, a, b);
+      const NT R = g.Lb / g.La; // rho^2
+      // g_a on [0, tz] and g_b on [tz, 1]
+      if (sign_at_tz(g.ga, R) == NEGATIVE) return true; // g_a(tz) = g_b(tz)
+      return dips_below_zero(g.ga, g.La, g.Lb, true) || dips_below_zero(g.gb, g.La, g.Lb, false);
     }
     // q(tz) (1+rho)^2 = (A+B+C) R + C + (B+2C) rho.
     template <class NT>
@@ -218,14 +235,14 @@ public:
   private:
     typedef std::pair<double, double> Piece;
 
-    // {u in (0,1) : d_c < d_a and d_c < d_b at a + u (b - a)}, in floating point: with
-    // D = b - a, d_a^2 = u^2 La and d_b^2 = (1-u)^2 Lb, and d_c^2 = Lc u^2 + 2 beta u + gamma.
+    // {u in (0,1) : d_c < d_a and d_c < d_b at a + u (b - a)}: where g_a < 0 and g_b < 0, with
+    // the exact coefficients rounded to doubles.
     static std::vector<Piece> cell_pieces(const Site_2& c, const Site_2& a, const Site_2& b) {
-      const auto D = b.point - a.point, E = a.point - c.point;
-      const double La = CGAL::to_double(a.metric.squared_length(D)), Lb = CGAL::to_double(b.metric.squared_length(D)),
-                   Lc = CGAL::to_double(c.metric.squared_length(D)), beta = CGAL::to_double(c.metric.inner_product(D, E)),
-                   gamma = CGAL::to_double(c.metric.squared_length(E));
-      return intersection(negative_part(Lc - La, 2 * beta, gamma), negative_part(Lc - Lb, 2 * beta + 2 * Lb, gamma - Lb));
+      const Distance_differences<FT> g = distance_differences(exact_site(c), exact_site(a), exact_site(b));
+      auto negative = [](const std::array<FT, 3>& q) {
+        return negative_part(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
+      };
+      return intersection(negative(g.ga), negative(g.gb));
     }
 
     // {u in (0,1) : A u^2 + B u + C < 0}.
