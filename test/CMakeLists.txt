@@ -130,7 +130,7 @@ if(TARGET avmesh)
   foreach(backend algebraic bisector)
     avmesh_cli_test(face_${backend} 0
       "-DARGS=${poly}/face.poly|--metric|const:0.3,0.1,30|--backend|${backend}|--output|${out}/face_${backend}|--format|node"
-      "-DSTDOUT_REGEX=backend: +${backend}.*sites: +103 .*triangles: +122.*complete: +yes")
+      "-DSTDOUT_REGEX=backend: +${backend}.*sites: +104 .*triangles: +124.*complete: +yes")
   endforeach()
   avmesh_cli_test(missing_file 1 -DARGS=no_such.poly "-DSTDERR_REGEX=^avmesh: no_such.poly: cannot open")
   avmesh_cli_test(bad_number 1 -DARGS=poly_bad/number.poly

@@ -392,6 +392,43 @@ TEST(RefinementTraits, SplitPointInTheEncroachingCellIsNearestTheMidpoint) {
   EXPECT_GT(empty, 10);
 }
 
+// Sites met while meshing ugawg_cube_cylinder_z0 under polar2 at R = 0.58: a and b lie on y = 0
+// with nearly equal (normalised) metrics, so their bisector is nearly the vertical line x = 0.5004,
+// and a backend's box around the Voronoi vertex of a, b, c on it is narrow in x only. The box's
+// centre then lay in d's cell: the violator could be treated neither at its rounded centre nor
+// at that centre itself, and refinement ended unresolved. Approximate_voronoi_vertex_2 must give
+// a point of the box that rounds into the closure of the cells of a, b, c (checked exactly).
+TEST(RefinementTraits, VoronoiVertexOnANearlyVerticalArcIsFoundInItsBox) {
+  typedef CGAL::Any_metric_field_2<K> Any;
+  typedef CGAL::Anisotropic_refinement_traits_2<Any> Any_traits;
+  const Any_traits traits(CGAL::Anisotropic_Voronoi_2::make_metric_field<K>("polar2"));
+  std::vector<Any_traits::Site_2> sites;
+  for (const Point& p : {Point(FT(1, 2), 0), Point(FT("1640959489509960367/3276800000000000000"), 0),
+                         Point(FT(65505, 131072), FT(2025, 131072)), Point(FT(65591, 131072), FT(69, 4096))})
+    sites.emplace_back(p, traits.diagram_metric(traits.size_metric(p)));
+  Any_traits::Diagram d(Any_traits::Diagram::default_box(sites));
+  for (const auto& s : sites) d.insert(s);
+  bool found = false;
+  for (auto v : d.voronoi_vertices()) {
+    std::vector<std::size_t> o = d.owners_around(v);
+    std::sort(o.begin(), o.end());
+    if (o != std::vector<std::size_t>{0, 1, 2}) continue;
+    found = true;
+    const std::array<CGAL::Interval_nt<>, 2> box = d.backend().to_interval(v->point());
+    EXPECT_GT(box[1].sup() - box[1].inf(), 1e-3) << "the premise: a box wide in y";
+    const auto q = traits.approximate_voronoi_vertex_2_object()(box, sites[0], sites[1], sites[2]);
+    EXPECT_TRUE(box[0].inf() <= q[0].inf() && q[0].sup() <= box[0].sup());
+    EXPECT_TRUE(box[1].inf() <= q[1].inf() && q[1].sup() <= box[1].sup());
+    const double scale = std::hypot(0.5 - q[0].inf(), q[1].inf());
+    for (double s : {scale, 0.0}) {
+      const Point p = traits.round_point_2_object()(q, s);
+      const std::vector<std::size_t> at = d.locate(p);
+      EXPECT_TRUE(std::includes(o.begin(), o.end(), at.begin(), at.end())) << "scale " << s;
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
 // Without the determinant normalisation a site whose metric dominates its neighbour's has an
 // elliptic bisector. Here the input vertex c = (0.3, 0.3), measuring five times more finely than
 // the square's corners, starts as an island in the cell of (0, 0): one closed arc, no Voronoi

@@ -34,7 +34,8 @@ namespace Anisotropic_Voronoi_2 {
  * \ingroup PkgAnisotropicVoronoi2Ref
  * The default order in which violators are treated: those of the largest triangles first, as
  * Ruppert's algorithm favours. A policy is a strict weak order on the key the mesher computes:
- * the squared Euclidean distance from the Voronoi vertex to one of its owners.
+ * the squared distance from the Voronoi vertex to one of its owners as that owner's metric M
+ * measures it (so sizes compare relative to the size M asks for, wherever in Omega they are).
  */
 struct Largest_violator_first {
   bool operator()(double key_a, double key_b) const { return key_a > key_b; }
@@ -242,7 +243,8 @@ private:
   struct Violator {
     std::array<Interval_nt<>, 2> box; // around the Voronoi vertex
     std::vector<std::size_t> owners;  // sorted
-    double key;                       // squared Euclidean distance to an owner (the size)
+    double distance2;                 // squared Euclidean distance to an owner (rounding scale)
+    double key;                       // the policy's: the same as that owner's M measures it
     bool on_arc = false;              // a wedge violator on an arc (else a Voronoi vertex)
   };
 
@@ -330,7 +332,7 @@ private:
       const std::vector<std::size_t> at = face ? diagram_->owners(*face) : diagram_->locate(p);
       return std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end());
     };
-    Point_2 p = round(v.box, std::sqrt(v.key));
+    Point_2 p = round(v.box, std::sqrt(v.distance2));
     if (!in_cells(p)) {
       p = round(v.box, 0);
       if (!in_cells(p)) {
@@ -400,17 +402,34 @@ private:
         else violator = true;
       }
       if (!violator) return;
-      Violator x{diagram_->backend().to_interval(v->point()), o, 0};
-      std::sort(x.owners.begin(), x.owners.end());
-      const auto& w = diagram_->sites()[o[0]].point;
-      const double dx = CGAL::to_double(w.x()) - x.box[0].inf(), dy = CGAL::to_double(w.y()) - x.box[1].inf();
-      x.key = dx * dx + dy * dy;
-      found.push_back(x);
+      found.push_back(violator_at(diagram_->backend().to_interval(v->point()), o, false));
     });
     if (found.empty()) scan_arcs(found);
     std::stable_sort(found.begin(), found.end(),
                      [](const Violator& a, const Violator& b) { return Policy()(a.key, b.key); });
     violators_.assign(found.begin(), found.end());
+  }
+
+  // A violator in `box` (around a Voronoi vertex, or a point of an arc) owned by o, its keys
+  // measured from the first owner.
+  Violator violator_at(std::array<Interval_nt<>, 2> box, std::vector<std::size_t> o, bool on_arc) const {
+    const std::size_t w = o.front();
+    double dx, dy;
+    auto offset = [&] {
+      dx = CGAL::to_double(point(w).x()) - box[0].inf(), dy = CGAL::to_double(point(w).y()) - box[1].inf();
+    };
+    offset();
+    if (!on_arc && (std::max)(box[0].sup() - box[0].inf(), box[1].sup() - box[1].inf()) >
+                       std::ldexp(std::sqrt(dx * dx + dy * dy), -20)) {
+      const auto& s = diagram_->sites();
+      box = traits_.approximate_voronoi_vertex_2_object()(box, s[o[0]], s[o[1]], s[o[2]]);
+      offset();
+    }
+    const Metric_2& M = size_metric_[w];
+    const double key = CGAL::to_double(M.m11()) * dx * dx + 2 * CGAL::to_double(M.m12()) * dx * dy +
+                       CGAL::to_double(M.m22()) * dy * dy;
+    std::sort(o.begin(), o.end());
+    return {box, std::move(o), dx * dx + dy * dy, key, on_arc};
   }
 
   // Wedge violators on the Voronoi arcs in Omega (Section 9), looked for when no Voronoi vertex
@@ -433,9 +452,7 @@ private:
         if (depth <= 0 && depth < deepest && domain_.side(Point_2(FT(q.first), FT(q.second))) != ON_UNBOUNDED_SIDE)
           deepest = depth, at = q;
       }
-      if (!at) continue;
-      const double dx = CGAL::to_double(u.point.x()) - at->first, dy = CGAL::to_double(u.point.y()) - at->second;
-      found.push_back({{{Interval_nt<>(at->first), Interval_nt<>(at->second)}}, o, dx * dx + dy * dy, true});
+      if (at) found.push_back(violator_at({{Interval_nt<>(at->first), Interval_nt<>(at->second)}}, o, true));
     }
   }
 

@@ -313,7 +313,51 @@ public:
     }
   };
 
+  /*!
+   * A point of a Voronoi vertex's box near the vertex of sites u, v, w that it holds. A backend
+   * certifies the box but need not make it tight: on a steep arc a narrow x gives a wide y, and
+   * the box's centre may then lie in a fourth site's cell. Newton's iteration in doubles on
+   * d_u^2 - d_v^2 = d_u^2 - d_w^2 = 0 from the box's centre gives the point, returned as a
+   * degenerate box for Round_point_2; the box itself when the iteration ends outside it. The
+   * mesher still checks the rounded point exactly.
+   */
+  struct Approximate_voronoi_vertex_2 {
+    typedef std::array<Interval_nt<>, 2> Box;
+    Box operator()(const Box& box, const Site_2& u, const Site_2& v, const Site_2& w) const {
+      const Quadric q[3] = {quadric(u), quadric(v), quadric(w)};
+      double x = 0.5 * box[0].inf() + 0.5 * box[0].sup(), y = 0.5 * box[1].inf() + 0.5 * box[1].sup();
+      for (int k = 0; k < 20; ++k) {
+        double g[3][2];
+        const double f0 = q[0].at(x, y, g[0]), f1 = f0 - q[1].at(x, y, g[1]), f2 = f0 - q[2].at(x, y, g[2]);
+        const double j11 = g[0][0] - g[1][0], j12 = g[0][1] - g[1][1], j21 = g[0][0] - g[2][0],
+                     j22 = g[0][1] - g[2][1], det = 2 * (j11 * j22 - j12 * j21);
+        if (!(det != 0) || !std::isfinite(det)) return box;
+        const double sx = (f1 * j22 - f2 * j12) / det, sy = (j11 * f2 - j21 * f1) / det;
+        x -= sx, y -= sy;
+        if (std::abs(sx) + std::abs(sy) <= 1e-15 * (std::abs(x) + std::abs(y))) break;
+      }
+      if (!box[0].do_overlap(x) || !box[1].do_overlap(y)) return box; // (also when not finite)
+      return {{Interval_nt<>(x), Interval_nt<>(y)}};
+    }
+
+  private:
+    struct Quadric { // d^2(p) = a X^2 + 2b XY + c Y^2 with (X, Y) = p - (x, y)
+      double x, y, a, b, c;
+      // d^2 at (px, py), and half its gradient in g
+      double at(double px, double py, double* g) const {
+        const double X = px - x, Y = py - y;
+        g[0] = a * X + b * Y, g[1] = b * X + c * Y;
+        return X * g[0] + Y * g[1];
+      }
+    };
+    static Quadric quadric(const Site_2& s) {
+      return {CGAL::to_double(s.point.x()), CGAL::to_double(s.point.y()), CGAL::to_double(s.metric.m11()),
+              CGAL::to_double(s.metric.m12()), CGAL::to_double(s.metric.m22())};
+    }
+  };
+
   Approximate_site_2 approximate_site_2_object() const { return {}; }
+  Approximate_voronoi_vertex_2 approximate_voronoi_vertex_2_object() const { return {}; }
   Is_encroached_2 is_encroached_2_object() const { return {}; }
   Construct_split_parameter_2 construct_split_parameter_2_object() const { return {}; }
   Construct_split_parameter_in_cells_2 construct_split_parameter_in_cells_2_object() const { return {}; }

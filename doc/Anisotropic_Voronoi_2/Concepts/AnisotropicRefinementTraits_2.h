@@ -56,6 +56,11 @@ public:
   /// a rational point near the algebraic point in `box`, on a grid of step about `scale`/1024
   /// (`scale` > 0) or at the box's centre (`scale` = 0).
   typedef unspecified_type Round_point_2;
+  /// Functor: `std::array<Interval_nt<>, 2> operator()(const std::array<Interval_nt<>, 2>& box, const Site_2& u, const Site_2& v, const Site_2& w)`:
+  /// a box inside `box` (a degenerate one: a point, in the model) near the Voronoi vertex of
+  /// u, v and w that `box` encloses, or `box` itself, for `Round_point_2` to round. Backends
+  /// certify a vertex's box but need not make it tight.
+  typedef unspecified_type Approximate_voronoi_vertex_2;
 
   Approximate_site_2 approximate_site_2_object() const;
   Is_encroached_2 is_encroached_2_object() const;
@@ -63,4 +68,5 @@ public:
   Construct_split_parameter_in_cells_2 construct_split_parameter_in_cells_2_object() const;
   Construct_shell_parameter_2 construct_shell_parameter_2_object() const;
   Round_point_2 round_point_2_object() const;
+  Approximate_voronoi_vertex_2 approximate_voronoi_vertex_2_object() const;
 };
