@@ -131,6 +131,11 @@ public:
 
   /// Is the vertex on the boundary of the box?
   bool on_box_boundary(Vertex_const_handle v) const {
+    const auto b = backend().to_interval(v->point()); // strictly inside: no exact sign needed
+    auto below = [](const Interval_nt<>& i, const FT& c) { return i.sup() < CGAL::to_interval(c).first; };
+    auto above = [](const Interval_nt<>& i, const FT& c) { return i.inf() > CGAL::to_interval(c).second; };
+    if (above(b[0], box_.xmin()) && below(b[0], box_.xmax()) && above(b[1], box_.ymin()) && below(b[1], box_.ymax()))
+      return false;
     // On the line x = c (coord 0) or y = c (coord 1): the linear form vanishes at the point.
     auto on = [&](const FT& c, int coord) {
       return backend().sign_at({FT(0), FT(0), FT(0), FT(coord == 0), FT(coord == 1), -c},
