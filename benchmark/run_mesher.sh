@@ -49,7 +49,7 @@ peer() {
   shift 4
   command -v "$1" >/dev/null || return 0
   echo "\$ (cd $work && $*)" >&2
-  rm -f "$work/$output"
+  rm -f "$work/$output" "$work/peer.row"
   t0=$(now)
   if ! (cd "$work" && "$@" > "$work/peer.log" 2>&1); then
     echo "run_mesher.sh: $name failed on $domain:$metric (log: $(tail -1 "$work/peer.log"))" >&2
@@ -57,8 +57,11 @@ peer() {
   fi
   t1=$(now)
   "$MM" --mesher "$name" --domain "$domain" --max-radius 0.58 \
-    --seconds "$(awk "BEGIN { printf \"%.2f\", $t1 - $t0 }")" "$work/$output" "$metric"
+    --seconds "$(awk "BEGIN { printf \"%.2f\", $t1 - $t0 }")" "$work/$output" "$metric" | tee "$work/peer.row"
 }
+
+# The ratio "max radius / R" of the last peer row (its 11th field).
+peer_ratio() { grep '^|' "$work/peer.row" | tail -1 | awk -F'|' '{ gsub(/ /, "", $11); print $11 }'; }
 
 versions=$(dpkg-query -W -f '${Package} ${Version}, ' freefem++ gmsh libcgal-dev 2>/dev/null || true)
 echo "## $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg); ${versions%, }"
@@ -70,6 +73,13 @@ anisotropic() {
   shift 2
   rows "$B" "$@" "$domain:$metric:0.58"
   peer "FreeFem++ adaptmesh ×5" "$domain" "$metric" freefem.msh FreeFem++ -nw -v 0 "${metric}_$domain.edp"
+  # Like for like: FreeFem++ aims at unit edges and exceeds R; with the metric scaled by
+  # 1.05 (max radius / R)^2 it (nearly) meets the bound that ours guarantees.
+  if [ -s "$work/peer.row" ] && [ "$(awk -v r="$(peer_ratio)" 'BEGIN { print (r > 1) }')" = 1 ]; then
+    scale=$(awk -v r="$(peer_ratio)" 'BEGIN { printf "%.2f", 1.05 * r * r }')
+    peer "FreeFem++ adaptmesh ×5, metric ×$scale" "$domain" "$metric" freefem.msh \
+      FreeFem++ -nw -v 0 "${metric}_$domain.edp" -metric-scale "$scale"
+  fi
   peer "Gmsh BAMG" "$domain" "$metric" gmsh.msh gmsh -2 "${metric}_$domain.geo" -o gmsh.msh
 }
 
