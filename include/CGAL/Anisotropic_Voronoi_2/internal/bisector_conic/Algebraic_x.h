@@ -85,9 +85,10 @@ public:
   Interval interval;
   bool rational; // a rational number, held exactly
 
-  Algebraic_x() : interval(0), rational(true), value_(0) {}
-  explicit Algebraic_x(const Rational& q) : interval(to_ia(q)), rational(true), value_(q) {}
-  explicit Algebraic_x(const Algebraic_real& a) : rational(a.low() == a.high()), value_(a) {
+  Algebraic_x() : interval(0), rational(true), rational_(0) {}
+  explicit Algebraic_x(const Rational& q) : interval(to_ia(q)), rational(true), rational_(q) {}
+  explicit Algebraic_x(const Algebraic_real& a) : rational(a.low() == a.high()), real_(a) {
+    if (rational) rational_ = a.low();
     interval = rational ? to_ia(a.low()) : enclose(a);
   }
   /// The root of p in [a, b]; pre: sign(p(a)) = s_a = -sign(p(b)) != 0, and p' != 0 on [a, b].
@@ -104,7 +105,10 @@ public:
 
   /// The exact number (for a certified root, the kernel's root of p in its bracket).
   const Algebraic_real& exact() const {
-    if (!root_) return value_;
+    if (!root_) {
+      if (!real_) real_ = Algebraic_real(rational_);
+      return *real_;
+    }
     if (!root_->exact) {
       std::vector<std::pair<Algebraic_real, int>> roots;
       Algebraic_kernel::Solve_1()(*certified_polynomial(), std::back_inserter(roots));
@@ -116,7 +120,7 @@ public:
     return *root_->exact;
   }
   /// pre: rational.
-  Rational rational_value() const { return value_.low(); }
+  const Rational& rational_value() const { return rational_; }
   /// The polynomial of a certified root, or null.
   const Polynomial_1* certified_polynomial() const {
     if (!root_) return nullptr;
@@ -189,7 +193,10 @@ private:
     return Interval(to_ia(a.low()).inf(), to_ia(a.high()).sup());
   }
 
-  Algebraic_real value_;
+  // A rational number is kept as one: most ends of arcs are (at box sides and rational
+  // abscissae), and the kernel's Algebraic_real is costly to make. That is made on demand.
+  Rational rational_;                              // if rational
+  mutable boost::optional<Algebraic_real> real_;   // the kernel's number, unless root_ has it
   std::shared_ptr<const Root> root_;
 };
 
