@@ -102,6 +102,10 @@ TEST(Bisector, CoefficientsAgreeWithDistanceComparison) {
     EXPECT_EQ(CGAL::sign(f), CGAL::sign(u.squared_distance(p) - v.squared_distance(p)));
     EXPECT_EQ(tr.compare_anisotropic_distance_2_object()(u, v, p),
               CGAL::Comparison_result(CGAL::sign(f)));
+    // Each paraboloid's polynomial is the squared distance itself, exactly.
+    const auto du = tr.construct_squared_distance_coefficients_2_object()(u);
+    EXPECT_EQ(du[0] * x * x + du[1] * x * y + du[2] * y * y + du[3] * x + du[4] * y + du[5],
+              u.squared_distance(p));
   }
 }
 

@@ -216,6 +216,39 @@ TEST(Loose, SpatialOrderSeldomWalks) {
   expect_agrees_with_true_diagram(d, 11);
 }
 
+// locate_near() answers as locate() and locate_face() from wherever it starts. Started at the
+// owners of the point, as the mesher starts it, it seldom walks: each site's anchor face
+// follows the splits and merges of the faces and moves off the faces other sites take (a
+// drifting anchor would walk, a stale one crash).
+TEST(Loose, LocateNearAgreesWithLocate) {
+  std::vector<Site> s = AV::jittered_grid_sites<K>(144, 12);
+  AV::reorder_sites(s, true, 12);
+  const Diagram t(s.begin(), s.begin() + 4, unit);
+  Loose d(t); // the first anchors come from a true diagram
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> U(0, 4096);
+  std::size_t from_owners = 0, walks_from_owners = 0;
+  for (std::size_t i = 4; i < s.size(); ++i) {
+    d.insert(s[i]);
+    for (int k = 0; k < 20; ++k) {
+      const Point p(FT(U(rng), 4096), FT(U(rng), 4096));
+      const std::vector<std::size_t> at = d.locate(p);
+      boost::optional<Loose::Face_const_handle> face;
+      const std::size_t walks = d.statistics().near_walks;
+      ASSERT_EQ(d.locate_near(p, at, &face), at) << p;
+      if (i >= s.size() / 2) { // cells then fit their metrics: few orphans
+        walks_from_owners += d.statistics().near_walks - walks;
+        ++from_owners;
+      }
+      ASSERT_TRUE(face == d.locate_face(p)) << p;
+      ASSERT_EQ(d.locate_near(p, {std::size_t(U(rng)) % d.sites().size()}), at) << p;
+    }
+  }
+  EXPECT_LE(walks_from_owners, from_owners / 20); // 29 of 1440 (240 if anchors drift)
+  for (std::size_t i = 0; i < d.sites().size(); ++i)
+    EXPECT_EQ(d.locate_near(d.sites()[i].point, {i}), std::vector<std::size_t>{i});
+}
+
 // The vertices as (owners, x, y), sorted; x and y rounded to doubles.
 template <class D>
 std::vector<std::pair<std::vector<std::size_t>, std::pair<double, double>>> vertex_positions(const D& d) {

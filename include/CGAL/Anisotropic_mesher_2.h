@@ -227,7 +227,12 @@ public:
   Point_2 point(std::size_t i) const { return diagram_->sites()[i].point; }
 
   /// Where a point of the diagram (say a Voronoi vertex, algebraic) lies with respect to Omega.
-  Bounded_side domain_side(const typename Diagram::Arr_point_2& p) const { return domain_.side(sign_at(p)); }
+  Bounded_side domain_side(const typename Diagram::Arr_point_2& p) const {
+    const auto box = diagram_->backend().to_interval(p);
+    return domain_.side([&](const typename Anisotropic_Voronoi_2::Domain_2<Kernel>::Linear_form& l) {
+      return l.sign_at(diagram_->backend(), p, box);
+    });
+  }
 
 private:
   typedef typename Diagram::Vertex_const_handle Vertex;
@@ -291,7 +296,9 @@ private:
     const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
     const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
     subs_[i].alive = false;
-    const std::size_t iz = insert_site(z, marker);
+    boost::optional<typename Diagram::Face_const_handle> face; // z's, for the insertion
+    diagram_->locate_near(z, {s.a, s.b}, &face);
+    const std::size_t iz = insert_site(z, marker, face);
     ++report_.segment_splits;
     for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
       subs_.push_back(half);
@@ -299,11 +306,8 @@ private:
     }
   }
 
-  // Inserts a site at p and queues the subsegments it encroaches upon.
-  std::size_t insert_site(const Point_2& p, int marker) {
-    return insert_site(p, marker, diagram_->locate_face(p));
-  }
-  // The same, f being the face whose interior holds p (none if p is on an arc or a vertex).
+  // Inserts a site at p and queues the subsegments it encroaches upon; f is the face whose
+  // interior holds p (none if p is on an arc or a vertex).
   std::size_t insert_site(const Point_2& p, int marker,
                           const boost::optional<typename Diagram::Face_const_handle>& f) {
     const Metric_2 M = traits_.size_metric(p);
@@ -328,8 +332,7 @@ private:
     boost::optional<typename Diagram::Face_const_handle> face; // p's, for the insertion
     auto in_cells = [&](const Point_2& p) { // (a backend's box may be loose: p may even leave the box)
       if (diagram_->box().has_on_unbounded_side(p)) return false;
-      face = diagram_->locate_face(p);
-      const std::vector<std::size_t> at = face ? diagram_->owners(*face) : diagram_->locate(p);
+      const std::vector<std::size_t> at = diagram_->locate_near(p, v.owners, &face);
       return std::includes(v.owners.begin(), v.owners.end(), at.begin(), at.end());
     };
     Point_2 p = round(v.box, std::sqrt(v.distance2));
@@ -360,18 +363,6 @@ private:
     ++report_.violators_inserted;
     if (v.on_arc) ++report_.arc_violators;
     return true;
-  }
-
-  // Sign of a linear form at a point of the diagram: intervals first, then exact.
-  auto sign_at(const typename Diagram::Arr_point_2& p) const {
-    const auto box = diagram_->backend().to_interval(p);
-    return [this, &p, box](const std::array<FT, 3>& l) {
-      const Interval_nt<> r = CGAL::to_interval(l[0]) * box[0] + CGAL::to_interval(l[1]) * box[1] +
-                              CGAL::to_interval(l[2]);
-      if (r.inf() > 0) return POSITIVE;
-      if (r.sup() < 0) return NEGATIVE;
-      return diagram_->backend().sign_at({{FT(0), FT(0), FT(0), l[0], l[1], l[2]}}, p);
-    };
   }
 
   // Calls f(vertex, its owners counterclockwise) for the Voronoi vertices in the closure of

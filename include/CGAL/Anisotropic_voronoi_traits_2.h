@@ -41,24 +41,29 @@ public:
     }
   };
 
-  /// The bisector polynomial d_u(p)^2 - d_v(p)^2 (Proposition 2): a conic, or a line when
-  /// M_u = M_v. Positive where v is closer.
-  struct Construct_bisector_coefficients_2 {
-    Conic_coefficients operator()(const Site_2& u, const Site_2& v) const {
-      Conic_coefficients c;
-      add(u, FT(1), c, true);
-      add(v, FT(-1), c, false);
-      return c;
-    }
-  private:
-    // s * (p-w)^T M (p-w) expanded in x, y.
-    static void add(const Site_2& w, const FT& s, Conic_coefficients& c, bool init) {
+  /// The polynomial d_w(p)^2 = (p-w)^T M_w (p-w) of p: the paraboloid of w (Section 3).
+  struct Construct_squared_distance_coefficients_2 {
+    Conic_coefficients operator()(const Site_2& w) const {
       const Metric_2& M = w.metric;
       const FT &wx = w.point.x(), &wy = w.point.y();
       const FT a = M.m11(), b = M.m12(), d = M.m22();
-      FT t[6] = {a, 2 * b, d, -2 * (a * wx + b * wy), -2 * (b * wx + d * wy),
-                 a * wx * wx + 2 * b * wx * wy + d * wy * wy};
-      for (int i = 0; i < 6; ++i) c[i] = init ? s * t[i] : c[i] + s * t[i];
+      const FT gx = a * wx + b * wy, gy = b * wx + d * wy; // M w
+      return {{a, 2 * b, d, -2 * gx, -2 * gy, gx * wx + gy * wy}};
+    }
+  };
+
+  /// The bisector polynomial d_u(p)^2 - d_v(p)^2 (Proposition 2): a conic, or a line when
+  /// M_u = M_v. Positive where v is closer. The difference of the two sites' paraboloids,
+  /// which a caller that holds them (Construct_squared_distance_coefficients_2) can also take.
+  struct Construct_bisector_coefficients_2 {
+    Conic_coefficients operator()(const Site_2& u, const Site_2& v) const {
+      return (*this)(Construct_squared_distance_coefficients_2()(u),
+                     Construct_squared_distance_coefficients_2()(v));
+    }
+    Conic_coefficients operator()(const Conic_coefficients& du, const Conic_coefficients& dv) const {
+      Conic_coefficients c;
+      for (int i = 0; i < 6; ++i) c[i] = du[i] - dv[i];
+      return c;
     }
   };
 
@@ -143,6 +148,7 @@ public:
   };
 
   Compare_anisotropic_distance_2 compare_anisotropic_distance_2_object() const { return {}; }
+  Construct_squared_distance_coefficients_2 construct_squared_distance_coefficients_2_object() const { return {}; }
   Construct_bisector_coefficients_2 construct_bisector_coefficients_2_object() const { return {}; }
   Construct_wedge_lines_2 construct_wedge_lines_2_object() const { return {}; }
   Has_on_wedge_2 has_on_wedge_2_object() const { return {}; }

@@ -62,6 +62,7 @@ public:
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
     std::size_t faces_merged = 0;   ///< faces given to new sites
     std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
+    std::size_t near_walks = 0; ///< locate_near() calls not answered near the faces it started at
     double search_seconds = 0, overlay_seconds = 0, merge_seconds = 0; ///< time in the 3 steps
   };
 
@@ -78,8 +79,13 @@ public:
     this->arr_->assign(d.arrangement()); // which then uses d's traits object: share it
     this->traits_ = d.envelope_traits();
     this->sites_ = d.sites();
-    for (std::size_t i = 0; i < this->sites_.size(); ++i) taken_.emplace(this->sites_[i].point, i);
+    for (std::size_t i = 0; i < this->sites_.size(); ++i) {
+      taken_.emplace(this->sites_[i].point, i);
+      paraboloids_.push_back(squared_distance(this->sites_[i]));
+    }
     attach();
+    for (std::size_t i = 0; i < this->sites_.size(); ++i)
+      observer_.add_anchor(this->arr_->non_const_handle(this->faces_at_site(i).at(0)));
   }
 
   Loose_anisotropic_voronoi_diagram_2(const Loose_anisotropic_voronoi_diagram_2&) = delete;
@@ -103,6 +109,28 @@ public:
   /// as a mesher knows it; the point location is then skipped.
   std::size_t insert(const Site_2& s, Face_const_handle hint) { return insert_from(s, hint); }
 
+  /*!
+   * The sites whose cells contain p, as locate(p) answers; `face`, if given, receives the
+   * face whose interior holds p (none when p lies on an arc or a vertex), as locate_face(p).
+   * The search starts at the faces of the sites `near`, where p is expected (say the owners
+   * of a Voronoi vertex beside p, or the ends of a segment that p splits), and falls back to
+   * the walk of locate().
+   */
+  std::vector<std::size_t> locate_near(const Point_2& p, const std::vector<std::size_t>& near,
+                                       boost::optional<Face_const_handle>* face = nullptr) const {
+    if (this->box_.has_on_unbounded_side(p))
+      throw Anisotropic_Voronoi_2::Invalid_site_error("point outside the box");
+    std::set<Face_handle> start;
+    for (std::size_t i : near) start.insert(observer_.anchor.at(i));
+    const typename Base::Location::Type obj =
+        this->locate_exact(p, Local_point_location(*this->arr_, start, *this->pl_, &stats_.near_walks));
+    if (face) {
+      const Face_const_handle* f = Base::Location::template assign<Face_const_handle>(&obj);
+      *face = f ? boost::make_optional(*f) : boost::none;
+    }
+    return Base::visit(obj, [this](auto h) { return this->owners(h); });
+  }
+
 private:
   typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
   typedef Anisotropic_Voronoi_2::internal::Local_point_location<Base_arrangement,
@@ -121,19 +149,27 @@ private:
   // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
   // curves touch (a curve may also dangle in a face without splitting it), and the edges that
   // the bisector of the new site and `owner` is made of, pieces split from them included.
-  // Keeps `recent`, a face at the last inserted site, valid through the merges of faces.
+  // Keeps `anchor`, a face at or beside each site for point location near it: the face that
+  // held the site when it was inserted, or the part of it that a split kept, or the face it
+  // merged into (and reanchor() moves it off faces that other sites take).
   struct Split_observer : Arr_observer<Base_arrangement> {
     std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
     std::vector<Face_handle>* touched = nullptr;
     On_bisector* on_bisector = nullptr;
     std::size_t owner = 0;
-    std::set<Face_handle> recent; // none or one face
-    bool merging_recent = false;
-    void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
-      merging_recent = recent.count(f1) || recent.count(f2);
+    std::vector<Face_handle> anchor;                           // by site
+    std::map<const void*, std::vector<std::size_t>> anchored; // the sites a face is anchor of
+    void add_anchor(Face_handle f) { // of the next site
+      anchored[&*f].push_back(anchor.size());
+      anchor.push_back(f);
     }
-    void after_merge_face(Face_handle f) override {
-      if (merging_recent) recent = {f};
+    void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
+      const auto it = anchored.find(&*f2); // f1 remains, f2 is deleted
+      if (it == anchored.end()) return;
+      for (std::size_t i : it->second) anchor[i] = f1;
+      std::vector<std::size_t>& to = anchored[&*f1];
+      to.insert(to.end(), it->second.begin(), it->second.end());
+      anchored.erase(it);
     }
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
@@ -164,6 +200,7 @@ private:
     const std::size_t n = this->sites_.size();
     this->check_new_site(s, n, taken_);
     new_bisectors_.clear();
+    new_paraboloid_ = squared_distance(s);
     const Paraboloid ps{n, s, this->box_};
 
     typedef std::chrono::steady_clock Clock;
@@ -177,7 +214,9 @@ private:
     // Step 1: the faces G that f may meet.
     std::set<Face_handle> searched;
     std::deque<Face_handle> queue;
-    const Local_point_location near_recent(*this->arr_, observer_.recent, *this->pl_, &stats_.walks);
+    std::set<Face_handle> recent; // at the last inserted site, where mesh-like sequences go on
+    if (n > 0) recent.insert(observer_.anchor.back());
+    const Local_point_location near_recent(*this->arr_, recent, *this->pl_, &stats_.walks);
     for (Face_handle g : faces_at(s, hint, near_recent))
       if (searched.insert(g).second) queue.push_back(g);
     while (!queue.empty()) {
@@ -253,12 +292,14 @@ private:
         }
       });
     for (Face_handle g : f) g->set_data(ps);
+    for (Face_handle g : f) reanchor(g);
     stats_.faces_merged += f.size();
-    observer_.recent = {f.front()};
+    observer_.add_anchor(f.front());
     remove_redundant(searched, touched);
     stats_.merge_seconds += lap(t);
 
     this->sites_.push_back(s);
+    paraboloids_.push_back(new_paraboloid_);
     taken_.emplace(s.point, n);
     bisectors_.insert(new_bisectors_.begin(), new_bisectors_.end()); // now of a site
     new_bisectors_.clear();
@@ -308,7 +349,11 @@ private:
         b.intervals[i] = -reverse->second.intervals[i];
       }
     } else {
-      b.exact = Base::Envelope_traits::bisector(a, Paraboloid{u, this->sites_[u], this->box_});
+      auto paraboloid = [this](std::size_t i) -> const Conic_coefficients& {
+        return i == this->sites_.size() ? new_paraboloid_ : paraboloids_[i];
+      };
+      b.exact = typename Base::Geom_traits::Construct_bisector_coefficients_2()(paraboloid(a.index),
+                                                                                paraboloid(u));
       b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
     }
     return cache.emplace(key, std::move(b)).first->second;
@@ -413,6 +458,28 @@ private:
         h->curve(), ps, Paraboloid{u, this->sites_[u], this->box_}));
   }
 
+  // The sites anchored at g, which a new site took, move to a neighbour of g that they own
+  // (the rest of their cell, across the new bisector), so that anchors do not drift away.
+  void reanchor(Face_handle g) {
+    const auto it = observer_.anchored.find(&*g);
+    if (it == observer_.anchored.end()) return;
+    std::vector<std::size_t> stay;
+    for (std::size_t i : it->second) {
+      boost::optional<Face_handle> to;
+      for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
+        const Face_handle n = h->twin()->face();
+        if (!to && this->has_owner(n) && this->owner(n) == i) to = n;
+      });
+      if (!to) stay.push_back(i);
+      else {
+        observer_.anchor[i] = *to;
+        observer_.anchored[&**to].push_back(i);
+      }
+    }
+    if (stay.empty()) observer_.anchored.erase(it);
+    else it->second = stay;
+  }
+
   // Removes the edges with one owner on both sides among the faces the insertion touched,
   // with the vertices this leaves isolated, and merges the edges at a vertex of degree two
   // when they form one curve.
@@ -449,10 +516,18 @@ private:
     }
   }
 
+  static Conic_coefficients squared_distance(const Site_2& s) {
+    return typename Base::Geom_traits::Construct_squared_distance_coefficients_2()(s);
+  }
+
   std::map<Point_2, std::size_t> taken_;
+  // The sites' polynomials d^2 (their paraboloids), and that of the site being inserted: a
+  // site's bisectors are their differences.
+  std::vector<Conic_coefficients> paraboloids_;
+  Conic_coefficients new_paraboloid_;
   mutable std::map<std::pair<std::size_t, std::size_t>, Bisector> bisectors_, new_bisectors_;
   Split_observer observer_;
-  Statistics stats_;
+  mutable Statistics stats_; // locate_near() counts too
 };
 
 } // namespace CGAL

@@ -86,9 +86,20 @@ typedef unspecified_type Compare_anisotropic_distance_2;
 
 /*!
 A function object with the operator
+`Conic_coefficients operator()(const Site_2& w)`,
+which returns the polynomial \f$ d_w(p)^2 = (p-w)^T M_w (p-w) \f$ of \f$ p \f$, whose graph is
+the paraboloid of \f$ w \f$ (Section 3).
+*/
+typedef unspecified_type Construct_squared_distance_coefficients_2;
+
+/*!
+A function object with the operators
 `Conic_coefficients operator()(const Site_2& u, const Site_2& v)`,
 which returns the bisector polynomial \f$ d_u(p)^2 - d_v(p)^2 \f$, negative where \f$ u \f$ is
-closer. Its zero set is a conic, or a line when \f$ M_u = M_v \f$ (Proposition 2).
+closer, and `Conic_coefficients operator()(const Conic_coefficients& du, const Conic_coefficients& dv)`,
+the same from the two sites' squared-distance polynomials (so that a caller which builds many
+bisectors of a site computes its polynomial once). Its zero set is a conic, or a line when
+\f$ M_u = M_v \f$ (Proposition 2).
 */
 typedef unspecified_type Construct_bisector_coefficients_2;
 
@@ -153,6 +164,9 @@ typedef unspecified_type Satisfies_input_angle_condition_2;
 
 /// Returns a `Compare_anisotropic_distance_2` function object.
 Compare_anisotropic_distance_2 compare_anisotropic_distance_2_object() const;
+
+/// Returns a `Construct_squared_distance_coefficients_2` function object.
+Construct_squared_distance_coefficients_2 construct_squared_distance_coefficients_2_object() const;
 
 /// Returns a `Construct_bisector_coefficients_2` function object.
 Construct_bisector_coefficients_2 construct_bisector_coefficients_2_object() const;

@@ -4,6 +4,7 @@
 
 #include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_naive_point_location.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -35,7 +36,7 @@ class Domain_2 {
 public:
   typedef typename K::FT FT;
   typedef typename K::Point_2 Point_2;
-  typedef std::array<FT, 3> Linear_form; ///< a x + b y + c
+  typedef internal::Linear_form_2<FT> Linear_form; ///< a x + b y + c
 
   explicit Domain_2(const Pslg_2<K>& pslg) {
     std::vector<typename Traits::X_monotone_curve_2> curves;
@@ -58,14 +59,11 @@ public:
         arr_.non_const_handle(*f)->set_data(Face_info{(*f)->data().inside, r.attribute});
     for (auto e = arr_.edges_begin(); e != arr_.edges_end(); ++e) {
       const bool a = e->face()->data().inside, b = e->twin()->face()->data().inside;
-      const std::pair<Point_2, Point_2> pq(e->source()->point(), e->target()->point());
-      if (a || b) closure_edges_.push_back(pq);
-      if (a != b) boundary_edges_.push_back(pq);
+      const Point_2 &p = e->source()->point(), &q = e->target()->point();
+      if (a || b) closure_edges_.push_back(closure_edge(p, q));
+      if (a != b && p.y() != q.y()) boundary_edges_.push_back(boundary_edge(p, q));
     }
   }
-
-  /// Edges of Omega's boundary: pieces of segments with Omega on exactly one side.
-  const std::vector<std::pair<Point_2, Point_2>>& boundary_edges() const { return boundary_edges_; }
 
   /*!
    * Where the point lies: ON_BOUNDED_SIDE (inside Omega), ON_BOUNDARY (on a segment that bounds
@@ -74,31 +72,21 @@ public:
    */
   template <class SignAt>
   Bounded_side side(const SignAt& sign_at) const {
-    auto between = [&](const FT& lo, const FT& hi, int coord) { // lo <= coordinate <= hi
-      return sign_at(axis(coord, lo)) != NEGATIVE && sign_at(axis(coord, hi)) != POSITIVE;
-    };
-    for (const auto& e : closure_edges_) {
-      const Point_2 &p = e.first, &q = e.second;
-      if (sign_at(line(p, q)) == ZERO &&
-          between((std::min)(p.x(), q.x()), (std::max)(p.x(), q.x()), 0) &&
-          between((std::min)(p.y(), q.y()), (std::max)(p.y(), q.y()), 1))
+    for (const Closure_edge& e : closure_edges_)
+      if (sign_at(e.line) == ZERO && sign_at(e.x_lo) != NEGATIVE && sign_at(e.x_hi) != POSITIVE &&
+          sign_at(e.y_lo) != NEGATIVE && sign_at(e.y_hi) != POSITIVE)
         return ON_BOUNDARY;
-    }
     bool odd = false; // crossings of the ray towards +x, counting edges half-open in y
-    for (const auto& e : boundary_edges_) {
-      const bool up = e.first.y() < e.second.y();
-      const Point_2 &lo = up ? e.first : e.second, &hi = up ? e.second : e.first;
-      if (lo.y() == hi.y()) continue;
-      if (sign_at(axis(1, lo.y())) != NEGATIVE && sign_at(axis(1, hi.y())) == NEGATIVE &&
-          sign_at(line(lo, hi)) == POSITIVE) // strictly left of the upward edge
+    for (const Boundary_edge& e : boundary_edges_)
+      if (sign_at(e.y_lo) != NEGATIVE && sign_at(e.y_hi) == NEGATIVE &&
+          sign_at(e.left) == POSITIVE) // strictly left of the upward edge
         odd = !odd;
-    }
     return odd ? ON_BOUNDED_SIDE : ON_UNBOUNDED_SIDE;
   }
 
   /// The same for a rational point.
   Bounded_side side(const Point_2& p) const {
-    return side([&p](const Linear_form& l) { return CGAL::sign(l[0] * p.x() + l[1] * p.y() + l[2]); });
+    return side([&p](const Linear_form& l) { return l.sign_at(p.x(), p.y()); });
   }
 
   /// The attribute of the region of Omega containing p (0 outside every region point's face).
@@ -126,16 +114,35 @@ private:
 
   // x = c (coord 0) or y = c (coord 1), as the form coordinate - c.
   static Linear_form axis(int coord, const FT& c) {
-    return coord == 0 ? Linear_form{FT(1), FT(0), -c} : Linear_form{FT(0), FT(1), -c};
+    return coord == 0 ? Linear_form(FT(1), FT(0), -c) : Linear_form(FT(0), FT(1), -c);
   }
   // Positive to the left of p -> q.
   static Linear_form line(const Point_2& p, const Point_2& q) {
     const FT dx = q.x() - p.x(), dy = q.y() - p.y();
-    return {-dy, dx, dy * p.x() - dx * p.y()};
+    return Linear_form(-dy, dx, dy * p.x() - dx * p.y());
+  }
+
+  // A segment of the closure of Omega: its line and the forms of its bounding box.
+  struct Closure_edge {
+    Linear_form line, x_lo, x_hi, y_lo, y_hi;
+  };
+  static Closure_edge closure_edge(const Point_2& p, const Point_2& q) {
+    return {line(p, q), axis(0, (std::min)(p.x(), q.x())), axis(0, (std::max)(p.x(), q.x())),
+            axis(1, (std::min)(p.y(), q.y())), axis(1, (std::max)(p.y(), q.y()))};
+  }
+  // A non-horizontal edge of Omega's boundary, oriented upwards.
+  struct Boundary_edge {
+    Linear_form y_lo, y_hi, left;
+  };
+  static Boundary_edge boundary_edge(const Point_2& p, const Point_2& q) {
+    const bool up = p.y() < q.y();
+    const Point_2 &lo = up ? p : q, &hi = up ? q : p;
+    return {axis(1, lo.y()), axis(1, hi.y()), line(lo, hi)};
   }
 
   Arrangement arr_;
-  std::vector<std::pair<Point_2, Point_2>> closure_edges_, boundary_edges_;
+  std::vector<Closure_edge> closure_edges_;
+  std::vector<Boundary_edge> boundary_edges_; // the horizontal ones cross no ray towards +x
 };
 
 } // namespace Anisotropic_Voronoi_2

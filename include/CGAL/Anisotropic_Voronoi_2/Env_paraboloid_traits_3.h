@@ -4,6 +4,7 @@
 #define CGAL_ANISOTROPIC_VORONOI_2_ENV_PARABOLOID_TRAITS_3_H
 
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Object.h>
 
@@ -163,15 +164,8 @@ public:
     const Self* t;
     bool operator()(const typename Geometry::Site_2& v, const typename Geometry::Site_2& w,
                     const Point_2& q) const {
-      const std::array<Interval_nt<>, 2> box = t->backend_.to_interval(q);
-      for (const auto& l : typename Geometry::Construct_wedge_lines_2()(v, w)) {
-        const Interval_nt<> r = Interval_nt<>(CGAL::to_interval(l[0])) * box[0] +
-                                Interval_nt<>(CGAL::to_interval(l[1])) * box[1] + Interval_nt<>(CGAL::to_interval(l[2]));
-        if (r.inf() > 0) continue;
-        if (r.sup() <= 0 || t->backend_.sign_at({FT(0), FT(0), FT(0), l[0], l[1], l[2]}, q) != POSITIVE)
-          return false;
-      }
-      return true;
+      return internal::in_wedge(internal::wedge_forms(typename Geometry::Construct_wedge_lines_2()(v, w)),
+                                t->backend_, q, t->backend_.to_interval(q));
     }
   };
 

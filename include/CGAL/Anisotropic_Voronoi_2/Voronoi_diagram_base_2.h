@@ -6,6 +6,7 @@
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Env_paraboloid_traits_3.h>
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
 #include <CGAL/Arr_trapezoid_ric_point_location.h>
 #include <CGAL/envelope_3.h>
 
@@ -131,17 +132,10 @@ public:
 
   /// Is the vertex on the boundary of the box?
   bool on_box_boundary(Vertex_const_handle v) const {
-    const auto b = backend().to_interval(v->point()); // strictly inside: no exact sign needed
-    auto below = [](const Interval_nt<>& i, const FT& c) { return i.sup() < CGAL::to_interval(c).first; };
-    auto above = [](const Interval_nt<>& i, const FT& c) { return i.inf() > CGAL::to_interval(c).second; };
-    if (above(b[0], box_.xmin()) && below(b[0], box_.xmax()) && above(b[1], box_.ymin()) && below(b[1], box_.ymax()))
-      return false;
-    // On the line x = c (coord 0) or y = c (coord 1): the linear form vanishes at the point.
-    auto on = [&](const FT& c, int coord) {
-      return backend().sign_at({FT(0), FT(0), FT(0), FT(coord == 0), FT(coord == 1), -c},
-                               v->point()) == ZERO;
-    };
-    return on(box_.xmin(), 0) || on(box_.xmax(), 0) || on(box_.ymin(), 1) || on(box_.ymax(), 1);
+    const auto b = backend().to_interval(v->point());
+    for (const internal::Linear_form_2<FT>& side : box_sides_)
+      if (side.sign_at(backend(), v->point(), b) == ZERO) return true;
+    return false;
   }
 
   /// Is the edge one of the pieces of the box sides?
@@ -202,27 +196,28 @@ public:
   /// M have the line (q - (u+v)/2)^T M (v - u) = 0 as bisector, which the wedge contains.)
   bool is_wedged(Halfedge_const_handle e) const {
     const Backend& b = backend();
-    typename Geom_traits::Construct_wedge_lines_2 wedge_lines;
-    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
     boost::optional<Arr_point_2> q;
     bool ok = true;
     for_each_pair(owners(e), [&](std::size_t i, std::size_t j) {
       if (!ok || sites_[i].metric == sites_[j].metric) return;
       if (!q) q = b.interior_point(e->curve());
-      if (!in_wedge(sites_[i], sites_[j], *q)) return void(ok = false);
+      const internal::Wedge_forms_2<FT>& w = wedge_forms(i, j);
+      if (!internal::in_wedge(w, b, *q, b.to_interval(*q))) return void(ok = false);
       const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
-      for (const auto& l : wedge_lines(sites_[i], sites_[j]))
-        ok = ok && !b.line_meets_interior(l, e->curve(), f);
+      for (const internal::Linear_form_2<FT>& l : w)
+        ok = ok && !b.line_meets_interior(l.coefficients(), e->curve(), f);
     });
     return ok;
   }
 
-  /// Is the point of v inside wedge(u,w) for every pair u, w of its owners?
+  /// Is the point of v inside wedge(u,w) for every pair u, w of its owners? (The point is on
+  /// the bisector of each pair: inside the wedge of two sites with one metric, as above.)
   bool is_wedged(Vertex_const_handle v) const {
-    const typename Envelope_traits::Has_on_wedge_2 in_wedge = traits_->has_on_wedge_2_object();
+    const auto box = backend().to_interval(v->point());
     bool ok = true;
     for_each_pair(owners(v), [&](std::size_t i, std::size_t j) {
-      ok = ok && in_wedge(sites_[i], sites_[j], v->point());
+      ok = ok && (sites_[i].metric == sites_[j].metric ||
+                  internal::in_wedge(wedge_forms(i, j), backend(), v->point(), box));
     });
     return ok;
   }
@@ -263,7 +258,9 @@ protected:
   typedef PointLocation<Base_arrangement> Point_location;
   typedef Arr_point_location_result<Base_arrangement> Location;
 
-  explicit Voronoi_diagram_base_2(const Box_2& box) : box_(box) {
+  explicit Voronoi_diagram_base_2(const Box_2& box)
+    : box_(box), box_sides_{{{FT(1), FT(0), -box.xmin()}, {FT(1), FT(0), -box.xmax()},
+                             {FT(0), FT(1), -box.ymin()}, {FT(0), FT(1), -box.ymax()}}} {
     if (!(box_.xmin() < box_.xmax()) || !(box_.ymin() < box_.ymax()))
       throw Invalid_site_error("the bounding box is empty");
     traits_ = std::make_shared<Envelope_traits>(box_);
@@ -333,6 +330,7 @@ protected:
 
   std::vector<Site_2> sites_;
   Box_2 box_;
+  std::array<internal::Linear_form_2<FT>, 4> box_sides_; // x - xmin, x - xmax, y - ymin, y - ymax
   std::shared_ptr<Envelope_traits> traits_;
   std::unique_ptr<Arrangement_2> arr_;
   std::unique_ptr<Point_location> pl_;
@@ -349,6 +347,16 @@ private:
     return *home_;
   }
 
+  // The wedge of sites i and j, kept: a mesher's every scan asks it at every Voronoi vertex.
+  const internal::Wedge_forms_2<FT>& wedge_forms(std::size_t i, std::size_t j) const {
+    const auto key = std::make_pair(i, j);
+    auto it = wedge_forms_.find(key);
+    if (it == wedge_forms_.end())
+      it = wedge_forms_.emplace(key, internal::wedge_forms(Geom_traits().construct_wedge_lines_2_object()(
+                                         sites_[i], sites_[j]))).first;
+    return it->second;
+  }
+
   static std::vector<std::size_t> sorted_unique(std::vector<std::size_t> r) {
     std::sort(r.begin(), r.end());
     r.erase(std::unique(r.begin(), r.end()), r.end());
@@ -362,6 +370,7 @@ private:
   }
 
   mutable boost::optional<std::set<Face_const_handle>> home_;
+  mutable std::map<std::pair<std::size_t, std::size_t>, internal::Wedge_forms_2<FT>> wedge_forms_;
 };
 
 } // namespace Anisotropic_Voronoi_2

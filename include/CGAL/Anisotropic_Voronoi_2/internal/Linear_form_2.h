@@ -1,0 +1,69 @@
+// A linear form a x + b y + c with rational coefficients, kept with their intervals, and its
+// exact sign at a point: a Voronoi vertex is algebraic, so the sign comes from the point's
+// interval box when that decides it and from the arrangement backend otherwise. The
+// coefficients are converted to intervals once: the mesher asks the same forms (the domain's
+// edges) of every Voronoi vertex at every scan.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LINEAR_FORM_2_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LINEAR_FORM_2_H
+
+#include <CGAL/Interval_nt.h>
+
+#include <array>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+
+template <class FT>
+class Linear_form_2 {
+public:
+  Linear_form_2(const FT& a, const FT& b, const FT& c)
+    : exact_{{a, b, c}},
+      approx_{{Interval_nt<>(CGAL::to_interval(a)), Interval_nt<>(CGAL::to_interval(b)),
+               Interval_nt<>(CGAL::to_interval(c))}} {}
+  explicit Linear_form_2(const std::array<FT, 3>& l) : Linear_form_2(l[0], l[1], l[2]) {}
+
+  const std::array<FT, 3>& coefficients() const { return exact_; }
+
+  /// The sign at the rational point (x, y).
+  Sign sign_at(const FT& x, const FT& y) const {
+    return CGAL::sign(exact_[0] * x + exact_[1] * y + exact_[2]);
+  }
+
+  /// The sign at a point p of the backend's arrangement whose interval box is `box`.
+  template <class Backend>
+  Sign sign_at(const Backend& backend, const typename Backend::Point_2& p,
+               const std::array<Interval_nt<>, 2>& box) const {
+    const Interval_nt<> r = approx_[0] * box[0] + approx_[1] * box[1] + approx_[2];
+    if (r.inf() > 0) return POSITIVE;
+    if (r.sup() < 0) return NEGATIVE;
+    return backend.sign_at({{FT(0), FT(0), FT(0), exact_[0], exact_[1], exact_[2]}}, p);
+  }
+
+private:
+  std::array<FT, 3> exact_;
+  std::array<Interval_nt<>, 3> approx_;
+};
+
+/// The two forms whose positivity defines a wedge (Definition 2), as
+/// Construct_wedge_lines_2 gives them.
+template <class FT>
+using Wedge_forms_2 = std::array<Linear_form_2<FT>, 2>;
+
+template <class FT>
+Wedge_forms_2<FT> wedge_forms(const std::array<std::array<FT, 3>, 2>& lines) {
+  return {{Linear_form_2<FT>(lines[0]), Linear_form_2<FT>(lines[1])}};
+}
+
+/// Is p (of the backend's arrangement, with interval box `box`) inside the open wedge?
+template <class FT, class Backend>
+bool in_wedge(const Wedge_forms_2<FT>& w, const Backend& backend, const typename Backend::Point_2& p,
+              const std::array<Interval_nt<>, 2>& box) {
+  return w[0].sign_at(backend, p, box) == POSITIVE && w[1].sign_at(backend, p, box) == POSITIVE;
+}
+
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif
