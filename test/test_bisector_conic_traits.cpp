@@ -174,6 +174,50 @@ TEST(BisectorConicTraits, MakeXMonotoneHyperbolaAndDegenerateConics) {
   EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(0, 3), v), CGAL::LARGER);
 }
 
+// A non-vertical line d x + e y + f = 0 in a box is one segment (or nothing): the part of
+// the line in the closed box, checked at every rational x of a 1/64 grid (and at its ends:
+// a line through a corner that leaves the box gives nothing). Lines are the bisectors of
+// sites with one metric, which take a shortcut of their own.
+TEST(BisectorConicTraits, LinesClippedToTheBoxAtRationalEnds) {
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> U(-4, 4);
+  int segments = 0, missed = 0;
+  for (int i = 0; i < 400; ++i) {
+    const int d = U(rng), e = U(rng), f = U(rng);
+    if (e == 0) continue;
+    const Q x0(U(rng), 2), y0(U(rng), 2), x1 = x0 + Q(1 + (i % 3), 2), y1 = y0 + Q(1 + (i % 4), 2);
+    const std::vector<Arc> a = arcs_of(in_box(conic(0, 0, 0, d, e, f), x0, y0, x1, y1));
+    ASSERT_LE(a.size(), 1u);
+    auto y_at = [&](const Q& x) { return -(Q(d) * x + Q(f)) / Q(e); };
+    for (int k = 0; k <= 64; ++k) {
+      const Q x = x0 + (x1 - x0) * Q(k, 64), y = y_at(x);
+      const bool in = y0 <= y && y <= y1;
+      const bool on_arc = !a.empty() && a[0].left().x().rational_value() <= x &&
+                          x <= a[0].right().x().rational_value();
+      if (on_arc) EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(x, y), a[0]), CGAL::EQUAL);
+      // a point of the line in the box off the arc is a lone touching point
+      if (in != on_arc) EXPECT_TRUE(in && a.empty()) << d << " " << e << " " << f << " at " << x;
+    }
+    if (a.empty()) ++missed;
+    else {
+      ++segments;
+      EXPECT_TRUE(traits.compare_x_2_object()(a[0].left(), a[0].right()) == CGAL::SMALLER);
+      for (const Point* end : {&a[0].left(), &a[0].right()}) {
+        const Q x = end->x().rational_value(), y = y_at(x);
+        EXPECT_TRUE(x0 <= x && x <= x1 && y0 <= y && y <= y1);
+        EXPECT_TRUE(eq(*end, rational(x, y)));
+      }
+    }
+  }
+  EXPECT_GT(segments, 100);
+  EXPECT_GT(missed, 30);
+  // Through the corner (0, 0) of [0, 1]^2 only: nothing. Along the bottom side: all of it.
+  EXPECT_TRUE(arcs_of(in_box(conic(0, 0, 0, 1, 1, 0), 0, 0, 1, 1)).empty());
+  const std::vector<Arc> side = arcs_of(in_box(conic(0, 0, 0, 0, 1, 0), 0, 0, 1, 1));
+  ASSERT_EQ(side.size(), 1u);
+  EXPECT_TRUE(eq(side[0].left(), rational(0, 0)) && eq(side[0].right(), rational(1, 0)));
+}
+
 Arc upper_circle() {
   for (const Arc& a : arcs_of(in_box(conic(1, 0, 1, 0, 0, -1), -2, -2, 2, 2)))
     if (traits.compare_y_at_x_2_object()(rational(0, 0), a) == CGAL::SMALLER) return a;

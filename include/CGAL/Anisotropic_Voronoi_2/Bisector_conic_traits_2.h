@@ -438,6 +438,30 @@ private:
     return r;
   }
 
+  // The part of the non-vertical line g: d x + e y + f = 0 inside the box of cv, with
+  // rational ends, as the general case below gives it: one segment (on a box side too), or
+  // nothing when the line misses the box or only touches a corner.
+  template <class OutputIterator>
+  static OutputIterator clip_line(const std::shared_ptr<const Conic_2>& g, const Curve_2& cv,
+                                  OutputIterator oi) {
+    const Rational d((*g)[3]), e((*g)[4]), f((*g)[5]);
+    Rational lo = cv.xmin(), hi = cv.xmax();
+    if (!CGAL::is_zero(d)) { // where the line meets y = ymin and y = ymax
+      Rational a = -(e * cv.ymin() + f) / d, b = -(e * cv.ymax() + f) / d;
+      if (b < a) std::swap(a, b);
+      lo = (std::max)(lo, a);
+      hi = (std::min)(hi, b);
+    } else {
+      const Rational y = -f / e;
+      if (y < cv.ymin() || y > cv.ymax()) return oi;
+    }
+    if (!(lo < hi)) return oi;
+    const internal::bisector_conic::Y_formula y(g, 0);
+    *oi++ = Make_x_monotone_result(X_monotone_curve_2(
+        y, Point_2(internal::bisector_conic::Algebraic_x(lo), y), Point_2(internal::bisector_conic::Algebraic_x(hi), y)));
+    return oi;
+  }
+
   template <class OutputIterator>
   static OutputIterator make_x_monotone(const Curve_2& cv, OutputIterator oi) {
     using namespace internal::bisector_conic;
@@ -475,6 +499,8 @@ private:
       for (const auto& line : lines) make_x_monotone(Curve_2(line, cv.xmin(), cv.ymin(), cv.xmax(), cv.ymax()), oi);
       if (!lines.empty()) return oi;
     }
+    if (g->degree_in_y() == 1 && g->y1().degree() == 0 && g->y0().degree() <= 1)
+      return clip_line(g, cv, oi); // the bisector of two sites with one metric
     if (cv.xmin() == cv.xmax()) return oi;
     std::vector<Algebraic_x> base = {x0, x1};
     auto add_inside = [&](const std::vector<std::pair<Algebraic_x, int>>& roots,

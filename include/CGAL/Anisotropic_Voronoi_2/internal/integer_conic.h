@@ -23,15 +23,16 @@ template <class FT>
 std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<FT, 6>& c) {
   std::array<Gmpq, 6> q;
   for (int i = 0; i < 6; ++i) q[i] = to_gmpq(c[i]);
-  Gmpz l(1), g(0);
-  for (const Gmpq& x : q) mpz_lcm(l.mpz(), l.mpz(), x.denominator().mpz());
-  std::array<Gmpz, 6> r;
+  Gmpz l(1), g(0), t;
+  for (const Gmpq& x : q) mpz_lcm(l.mpz(), l.mpz(), mpq_denref(x.mpq()));
+  std::array<Gmpz, 6> r; // each with its own representation, written in place
   for (int i = 0; i < 6; ++i) {
-    r[i] = q[i].numerator() * (l / q[i].denominator());
+    mpz_divexact(t.mpz(), l.mpz(), mpq_denref(q[i].mpq()));
+    mpz_mul(r[i].mpz(), mpq_numref(q[i].mpq()), t.mpz());
     mpz_gcd(g.mpz(), g.mpz(), r[i].mpz());
   }
-  if (g != 0)
-    for (Gmpz& x : r) x /= g;
+  if (g != 0 && g != 1)
+    for (Gmpz& x : r) mpz_divexact(x.mpz(), x.mpz(), g.mpz());
   return r;
 }
 

@@ -10,6 +10,8 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Polynomial.h>
 
+#include <boost/optional.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -118,11 +120,11 @@ public:
     int first = 0;
     while (CGAL::is_zero(k_[first])) ++first;
     if (CGAL::is_negative(k_[first])) g = -g;
-    for (Integer& z : k_) z /= g;
-    const Integer &a = k_[0], &b = k_[1], &c = k_[2], &d = k_[3], &e = k_[4], &f = k_[5];
+    if (g != 1) // (the callers' coefficients are mostly primitive already)
+      for (Integer& z : k_) z /= g;
+    const Integer &a = k_[0], &b = k_[1], &d = k_[3], &e = k_[4], &f = k_[5];
     y1_ = Polynomial_1(e, b);
     y0_ = Polynomial_1(f, d, a);
-    disc_ = y1_ * y1_ - Polynomial_1(4 * c) * y0_;
     // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
     // and no overflow of doubles for huge coefficients).
     const long top = max_bit_length(k_);
@@ -145,7 +147,10 @@ public:
   const Polynomial_1& y1() const { return y1_; }
   const Polynomial_1& y0() const { return y0_; }
   /// y1^2 - 4 c y0: the branches y = (-y1 +- sqrt(disc)) / 2c exist where it is >= 0.
-  const Polynomial_1& disc() const { return disc_; }
+  const Polynomial_1& disc() const {
+    if (!disc_) disc_ = y1_ * y1_ - Polynomial_1(4 * k_[2]) * y0_;
+    return *disc_;
+  }
 
   Interval y1(const Interval& x) const {
     const Upward_rounding upward;
@@ -193,7 +198,8 @@ public:
 private:
   std::array<Integer, 6> k_;
   std::array<Interval, 6> ik_;
-  Polynomial_1 y1_, y0_, disc_;
+  Polynomial_1 y1_, y0_;
+  mutable boost::optional<Polynomial_1> disc_; // on first use: a line never needs it
 };
 
 /// Whether h = alpha f + beta g for rationals alpha, beta: then h vanishes wherever f and g do.
