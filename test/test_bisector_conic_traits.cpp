@@ -194,9 +194,13 @@ TEST(BisectorConicTraits, LinesClippedToTheBoxAtRationalEnds) {
       const bool in = y0 <= y && y <= y1;
       const bool on_arc = !a.empty() && a[0].left().x().rational_value() <= x &&
                           x <= a[0].right().x().rational_value();
-      if (on_arc) EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(x, y), a[0]), CGAL::EQUAL);
+      if (on_arc) {
+        EXPECT_EQ(traits.compare_y_at_x_2_object()(rational(x, y), a[0]), CGAL::EQUAL);
+      }
       // a point of the line in the box off the arc is a lone touching point
-      if (in != on_arc) EXPECT_TRUE(in && a.empty()) << d << " " << e << " " << f << " at " << x;
+      if (in != on_arc) {
+        EXPECT_TRUE(in && a.empty()) << d << " " << e << " " << f << " at " << x;
+      }
     }
     if (a.empty()) ++missed;
     else {
