@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -346,6 +347,42 @@ TEST(Loose, HintedInsertionEqualsLocatedInsertion) {
     else b.insert(v);
   }
   EXPECT_EQ(signature(a), signature(b));
+}
+
+// Points on arcs and at vertices, as a mesher finds them (midpoints of neighbours of a grid,
+// then the corners of their cells), in scattered order: inserted with the sites whose cells
+// hold them, they are located from those sites' faces, never by the walk, and the diagram is
+// the one insert(s) builds, which locates them from the site before and walks.
+TEST(Loose, InsertionNearSitesEqualsLocatedInsertion) {
+  Loose a(unit), b(unit);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (Loose* d : {&a, &b}) d->insert(Site(Point(FT(2 * i + 1, 10), FT(2 * j + 1, 10)), Metric()));
+  std::vector<Point> on_arcs, at_vertices;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 5; ++j) {
+      on_arcs.emplace_back(FT(2 * i + 2, 10), FT(2 * j + 1, 10));
+      on_arcs.emplace_back(FT(2 * j + 1, 10), FT(2 * i + 2, 10));
+      if (j < 4) at_vertices.emplace_back(FT(2 * i + 2, 10), FT(2 * j + 2, 10));
+    }
+  std::mt19937 rng(13);
+  std::shuffle(on_arcs.begin(), on_arcs.end(), rng);
+  std::shuffle(at_vertices.begin(), at_vertices.end(), rng);
+  on_arcs.insert(on_arcs.end(), at_vertices.begin(), at_vertices.end());
+  std::size_t off_faces = 0;
+  const std::size_t walks_a = a.statistics().walks, walks_b = b.statistics().walks;
+  for (const Point& p : on_arcs) {
+    SCOPED_TRACE(p);
+    const std::vector<std::size_t> owners = b.locate(p);
+    off_faces += !b.locate_face(p);
+    a.insert(Site(p, Metric()));
+    b.insert(Site(p, Metric()), owners);
+    ASSERT_EQ(signature(a), signature(b));
+  }
+  EXPECT_GE(off_faces, on_arcs.size() / 2); // (each insertion moves some points into faces)
+  EXPECT_EQ(b.statistics().walks, walks_b);
+  EXPECT_GT(a.statistics().walks, walks_a + 10);
+  expect_loose_definition(b);
 }
 
 } // namespace

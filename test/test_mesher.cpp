@@ -10,6 +10,7 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/encroachment_bound.h>
 
 #include <gtest/gtest.h>
 
@@ -332,6 +333,43 @@ TEST(RefinementTraits, EncroachmentAgreesWithExactSampling) {
   EXPECT_FALSE(encroaches(Site(Point(1, 1), I), a, b)); // touches at (1, 0): not strictly nearer
   EXPECT_TRUE(encroaches(Site(Point(1, 1 - std::ldexp(1.0, -40)), I), a, b));
   EXPECT_FALSE(encroaches(Site(Point(1, 1 + std::ldexp(1.0, -40)), I), a, b));
+}
+
+// The mesher's floating-point pre-filter never rules out an encroachment that Is_encroached_2
+// finds, on sites near random segments (offsets up to twice the length, metrics with
+// eigenvalues from 1 to 10^4, at scales from 2^-30 to 1 and offsets from the origin up to
+// 2^20), and it rules out most of the far ones. A bound without the eigenvalues (or with the
+// wrong one) misses encroachments here.
+TEST(RefinementTraits, EncroachmentPrefilterKeepsEveryEncroachment) {
+  namespace I = CGAL::Anisotropic_Voronoi_2::internal;
+  typedef Traits::Site_2 Site;
+  const Traits::Is_encroached_2 encroaches = Traits(constant(1, 0, 1)).is_encroached_2_object();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> U(0, 1);
+  auto metric = [&] {
+    const double l1 = std::pow(10, 4 * U(rng)), l2 = std::pow(10, 4 * U(rng)), t = M_PI * U(rng);
+    const double c = std::cos(t), n = std::sin(t);
+    return Metric::from_doubles(l1 * c * c + l2 * n * n, (l1 - l2) * c * n, l1 * n * n + l2 * c * c);
+  };
+  int encroaching = 0, ruled_out = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double scale = std::ldexp(1.0, -static_cast<int>(30 * U(rng))), origin = std::ldexp(U(rng), 20 * (trial % 2));
+    auto at = [&](double x, double y) { return Point(origin + scale * x, origin + scale * y); };
+    const double ax = U(rng), ay = U(rng), bx = U(rng), by = U(rng), t = U(rng), r = 2 * U(rng), phi = 2 * M_PI * U(rng);
+    const double len = std::hypot(bx - ax, by - ay);
+    const Site a(at(ax, ay), metric()), b(at(bx, by), metric()),
+        w(at(ax + t * (bx - ax) + r * len * std::cos(phi), ay + t * (by - ay) + r * len * std::sin(phi)), metric());
+    if (w.point == a.point || w.point == b.point || a.point == b.point) continue;
+    const bool exact = encroaches(w, a, b);
+    const bool may = I::may_encroach(I::site_reach(w), I::site_reach(a), I::site_reach(b));
+    if (exact) {
+      ++encroaching;
+      EXPECT_TRUE(may) << "trial " << trial;
+    }
+    ruled_out += !may;
+  }
+  EXPECT_GT(encroaching, 300);
+  EXPECT_GT(ruled_out, 300);
 }
 
 // Section 9's split point in the encroaching cell, against exact sampling of the subsegment:

@@ -13,6 +13,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
 #include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/encroachment_bound.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/sample_arc.h>
 
 #include <algorithm>
@@ -124,6 +125,7 @@ public:
       size_metric_.push_back(traits_.size_metric(p));
       sites.emplace_back(p, traits_.diagram_metric(size_metric_.back()));
       approx_.push_back(traits_.approximate_site_2_object()(sites.back()));
+      reach_.push_back(Anisotropic_Voronoi_2::internal::site_reach(sites.back()));
     }
     // Section 9: "The algorithm works equally well whether D is a true anisotropic Voronoi
     // diagram or a loose" one. A loose diagram of the box, with the vertices inserted in
@@ -238,6 +240,7 @@ private:
   typedef typename Diagram::Vertex_const_handle Vertex;
   typedef typename Diagram::Halfedge_const_handle Halfedge;
   typedef typename Traits::Site_approximation Site_approximation;
+  typedef Anisotropic_Voronoi_2::internal::Site_reach Reach;
 
   struct Subsegment {
     std::size_t a, b, segment; // sites at the ends; the input segment it is part of
@@ -261,11 +264,12 @@ private:
   }
 
   bool encroaches(std::size_t w, const Subsegment& s) const {
-    return encroaches(diagram_->sites()[w], approx_[w], s);
+    return encroaches(diagram_->sites()[w], approx_[w], reach_[w], s);
   }
-  bool encroaches(const Site_2& w, const Site_approximation& wi, const Subsegment& s) const {
+  bool encroaches(const Site_2& w, const Site_approximation& wi, const Reach& wr, const Subsegment& s) const {
     const auto& sites = diagram_->sites();
-    return traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b], wi, approx_[s.a], approx_[s.b]);
+    return Anisotropic_Voronoi_2::internal::may_encroach(wr, reach_[s.a], reach_[s.b]) &&
+           traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b], wi, approx_[s.a], approx_[s.b]);
   }
 
   // Splits subsegment i at its rounded anisotropic midpoint, or on a concentric shell around
@@ -298,7 +302,7 @@ private:
     subs_[i].alive = false;
     boost::optional<typename Diagram::Face_const_handle> face; // z's, for the insertion
     diagram_->locate_near(z, {s.a, s.b}, &face);
-    const std::size_t iz = insert_site(z, marker, face);
+    const std::size_t iz = insert_site(z, marker, face, {s.a, s.b});
     ++report_.segment_splits;
     for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
       subs_.push_back(half);
@@ -307,14 +311,15 @@ private:
   }
 
   // Inserts a site at p and queues the subsegments it encroaches upon; f is the face whose
-  // interior holds p (none if p is on an arc or a vertex).
-  std::size_t insert_site(const Point_2& p, int marker,
-                          const boost::optional<typename Diagram::Face_const_handle>& f) {
+  // interior holds p, none if p is on an arc or a vertex of the cells of the sites `near`.
+  std::size_t insert_site(const Point_2& p, int marker, const boost::optional<typename Diagram::Face_const_handle>& f,
+                          const std::vector<std::size_t>& near) {
     const Metric_2 M = traits_.size_metric(p);
     const Site_2 s(p, traits_.diagram_metric(M));
-    const std::size_t i = f ? diagram_->insert(s, *f) : diagram_->insert(s);
+    const std::size_t i = f ? diagram_->insert(s, *f) : diagram_->insert(s, near);
     size_metric_.push_back(M);
     approx_.push_back(traits_.approximate_site_2_object()(s));
+    reach_.push_back(Anisotropic_Voronoi_2::internal::site_reach(s));
     marker_.push_back(marker);
     report_.sites = diagram_->sites().size();
     for (std::size_t j = 0; j < subs_.size(); ++j)
@@ -346,9 +351,10 @@ private:
     }
     const Site_2 s(p, traits_.diagram_metric(traits_.size_metric(p)));
     const Site_approximation si = traits_.approximate_site_2_object()(s);
+    const Reach sr = Anisotropic_Voronoi_2::internal::site_reach(s);
     bool vetoed = false;
     for (std::size_t j = 0; j < subs_.size(); ++j)
-      if (subs_[j].alive && encroaches(s, si, subs_[j])) {
+      if (subs_[j].alive && encroaches(s, si, sr, subs_[j])) {
         encroached_.push_back(j);
         vetoed = true;
       }
@@ -359,7 +365,7 @@ private:
       split(j, &s);
       return true;
     }
-    insert_site(p, 0, face);
+    insert_site(p, 0, face, v.owners);
     ++report_.violators_inserted;
     if (v.on_arc) ++report_.arc_violators;
     return true;
@@ -589,6 +595,7 @@ private:
   std::unique_ptr<Diagram> diagram_;
   std::vector<Metric_2> size_metric_;
   std::vector<Site_approximation> approx_; // of each site, for the filters
+  std::vector<Reach> reach_;                // of each site, for may_encroach()
   std::vector<int> marker_;
   std::vector<Subsegment> subs_;
   std::vector<std::size_t> segments_at_; // input segments at each input vertex

@@ -103,11 +103,18 @@ public:
    * arrangement traits during the overlay (the conic backend may throw Backend_error) leaves
    * the diagram in an unspecified state.
    */
-  std::size_t insert(const Site_2& s) { return insert_from(s, boost::none); }
+  std::size_t insert(const Site_2& s) { return insert_from(s, boost::none, {}); }
 
   /// The same, when the face that contains s (in its interior or on its boundary) is known,
   /// as a mesher knows it; the point location is then skipped.
-  std::size_t insert(const Site_2& s, Face_const_handle hint) { return insert_from(s, hint); }
+  std::size_t insert(const Site_2& s, Face_const_handle hint) { return insert_from(s, hint, {}); }
+
+  /// The same, when s lies in or beside the faces of the sites `near`, as for locate_near()
+  /// (say a point that a mesher found on an arc or a vertex of their cells): the point
+  /// location starts there.
+  std::size_t insert(const Site_2& s, const std::vector<std::size_t>& near) {
+    return insert_from(s, boost::none, near);
+  }
 
   /*!
    * The sites whose cells contain p, as locate(p) answers; `face`, if given, receives the
@@ -154,6 +161,7 @@ private:
   // merged into (and reanchor() moves it off faces that other sites take).
   struct Split_observer : Arr_observer<Base_arrangement> {
     std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
+    std::set<Face_handle>* holding = nullptr;  // the faces that held s, and those they split into
     std::vector<Face_handle>* touched = nullptr;
     On_bisector* on_bisector = nullptr;
     std::size_t owner = 0;
@@ -174,6 +182,7 @@ private:
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
       if (searched && searched->count(f)) searched->insert(nf);
+      if (holding && holding->count(f)) holding->insert(nf);
       if (touched) touched->push_back(nf);
     }
     void after_create_edge(Halfedge_handle e) override {
@@ -196,7 +205,8 @@ private:
     this->attach_point_location();
   }
 
-  std::size_t insert_from(const Site_2& s, boost::optional<Face_const_handle> hint) {
+  std::size_t insert_from(const Site_2& s, boost::optional<Face_const_handle> hint,
+                          const std::vector<std::size_t>& near) {
     const std::size_t n = this->sites_.size();
     this->check_new_site(s, n, taken_);
     new_bisectors_.clear();
@@ -214,11 +224,15 @@ private:
     // Step 1: the faces G that f may meet.
     std::set<Face_handle> searched;
     std::deque<Face_handle> queue;
-    std::set<Face_handle> recent; // at the last inserted site, where mesh-like sequences go on
-    if (n > 0) recent.insert(observer_.anchor.back());
-    const Local_point_location near_recent(*this->arr_, recent, *this->pl_, &stats_.walks);
-    for (Face_handle g : faces_at(s, hint, near_recent))
+    std::set<Face_handle> start; // near, else the last site, where mesh-like sequences go on
+    for (std::size_t i : near) start.insert(observer_.anchor.at(i)); // (nothing changed yet)
+    if (start.empty() && n > 0) start.insert(observer_.anchor.back());
+    const Local_point_location near_start(*this->arr_, start, *this->pl_, &stats_.walks);
+    std::set<Face_handle> holding;
+    for (Face_handle g : faces_at(s, hint, near_start)) {
+      holding.insert(g);
       if (searched.insert(g).second) queue.push_back(g);
+    }
     while (!queue.empty()) {
       const Face_handle g = queue.front();
       queue.pop_front();
@@ -250,9 +264,14 @@ private:
     {
       struct Watch { // the observer must not keep pointers to these sets if anything throws
         Split_observer& o;
-        ~Watch() { o.searched = nullptr; o.touched = nullptr; o.on_bisector = nullptr; }
+        ~Watch() {
+          o.searched = o.holding = nullptr;
+          o.touched = nullptr;
+          o.on_bisector = nullptr;
+        }
       } watch{observer_};
       observer_.searched = &searched;
+      observer_.holding = &holding;
       observer_.touched = &touched;
       observer_.on_bisector = &on_bisector;
       for (const auto& ub : around) {
@@ -280,7 +299,9 @@ private:
     };
     std::vector<Face_handle> f;
     std::set<Face_handle> in_f;
-    for (Face_handle g : faces_at(s, boost::none, local))
+    // s is in one of the faces that held it before the overlay, split or not.
+    const Local_point_location near_s(*this->arr_, holding, *this->pl_, &stats_.walks);
+    for (Face_handle g : faces_at(s, boost::none, near_s))
       if (in_f.insert(g).second) f.push_back(g);
     for (std::size_t i = 0; i < f.size(); ++i)
       for_each_boundary_halfedge(f[i], [&](Halfedge_handle h) {
