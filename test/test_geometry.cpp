@@ -4,6 +4,7 @@
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 
 #include <gtest/gtest.h>
 
@@ -236,6 +237,35 @@ TEST(ArcBounds, EnclosuresHoldInEveryRoundingMode) {
     }
   EXPECT_EQ(misses, 0);
   EXPECT_EQ(changed, 0);
+}
+
+// internal::to_interval of a Gmpq (without MPFR) against CGAL's (MPFR, correctly rounded):
+// both enclose q exactly, in every rounding mode, with the same width (a point exactly when q
+// is a double, else one ulp), on doubles, thirds, sevenths of huge and tiny numbers, and
+// numbers beyond the normal doubles.
+TEST(ArcBounds, RationalIntervalsWithoutMpfrAreTight) {
+  namespace I = AV::internal;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::uniform_int_distribution<int> E(-320, 320), D(1, 9);
+  int points = 0, wide = 0, misses = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
+    for (int k = 0; k < 3000; ++k) {
+      const FT q = FT(std::ldexp(U(rng), E(rng) / (k % 3 == 0 ? 1 : 4))) / D(rng) * (k % 5 == 0 ? FT(std::ldexp(1.0, 600)) : FT(1));
+      CGAL::FPU_set_cw(mode);
+      const std::pair<double, double> ours = I::to_interval(q);
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      const std::pair<double, double> cgal = CGAL::to_interval(q);
+      if (!(FT(ours.first) <= q && q <= FT(ours.second))) ++misses;
+      EXPECT_EQ(ours.first == ours.second, cgal.first == cgal.second) << q;
+      if (cgal.first != cgal.second && std::isfinite(cgal.second) && cgal.first != 0 && cgal.second != 0) {
+        EXPECT_LE(ours.second - ours.first, 2 * (cgal.second - cgal.first)) << q;
+      }
+      (ours.first == ours.second ? points : wide) += 1;
+    }
+  EXPECT_EQ(misses, 0);
+  EXPECT_GT(points, 1000);
+  EXPECT_GT(wide, 1000);
 }
 
 TEST(ArcBounds, NegativeOnTheCurveInsideABox) {

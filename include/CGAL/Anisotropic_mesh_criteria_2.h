@@ -5,6 +5,7 @@
 
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mesh_2/Face_badness.h>
 
@@ -94,9 +95,10 @@ public:
     };
     static Approximation approximate(const Triangle& t, const std::vector<Metric_2>& samples) {
       Approximation a;
-      for (int i = 0; i < 3; ++i) a.points[i] = {{CGAL::to_interval(t[i].x()), CGAL::to_interval(t[i].y())}};
+      using Anisotropic_Voronoi_2::internal::to_interval;
+      for (int i = 0; i < 3; ++i) a.points[i] = {{to_interval(t[i].x()), to_interval(t[i].y())}};
       for (const Metric_2& M : samples)
-        a.metrics.push_back({{CGAL::to_interval(M.m11()), CGAL::to_interval(M.m12()), CGAL::to_interval(M.m22())}});
+        a.metrics.push_back({{to_interval(M.m11()), to_interval(M.m12()), to_interval(M.m22())}});
       return a;
     }
 

@@ -5,6 +5,7 @@
 
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
@@ -71,8 +72,9 @@ public:
 
   struct Approximate_site_2 {
     Site_approximation operator()(const Site_2& s) const {
-      return {{CGAL::to_interval(s.point.x()), CGAL::to_interval(s.point.y()), CGAL::to_interval(s.metric.m11()),
-               CGAL::to_interval(s.metric.m12()), CGAL::to_interval(s.metric.m22())}};
+      using Anisotropic_Voronoi_2::internal::to_interval;
+      return {{to_interval(s.point.x()), to_interval(s.point.y()), to_interval(s.metric.m11()),
+               to_interval(s.metric.m12()), to_interval(s.metric.m22())}};
     }
   };
 

@@ -3,6 +3,7 @@
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_ARC_BOUNDS_H
 
 #include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
@@ -26,7 +27,7 @@ struct Interval_box {
 };
 
 template <class FT>
-Interval interval(const FT& v) { return Interval(CGAL::to_interval(v)); }
+Interval interval(const FT& v) { return Interval(internal::to_interval(v)); }
 
 /// The coefficients a, b, c, d, e, f of a x^2 + b xy + c y^2 + d x + e y + f, as intervals.
 typedef std::array<Interval, 6> Interval_conic;

@@ -5,6 +5,7 @@
 
 #include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
 #include <CGAL/Interval_nt.h>
@@ -29,7 +30,7 @@ typedef CGAL::Polynomial<Integer> Polynomial_1; // in x
 typedef Interval_nt<> Interval;
 
 inline Interval to_ia(const Integer& z) { return Interval(CGAL::to_interval(z)); }
-inline Interval to_ia(const Rational& q) { return Interval(CGAL::to_interval(q)); }
+inline Interval to_ia(const Rational& q) { return Interval(internal::to_interval(q)); }
 
 /// The largest bit length of the integers (0 if all are zero).
 template <class Range>
@@ -99,11 +100,17 @@ inline std::vector<Interval> to_ia(const Polynomial_1& p) {
   for (int i = 0; i <= p.degree(); ++i) r.push_back(to_ia(p[i]));
   return r;
 }
+// Horner's rule in integers on p homogenised at x = n/d: the sum of p_i n^i d^(deg-i), over
+// d^deg, canonicalised once (in Rational every step would take two gcds).
 inline Rational evaluate(const Polynomial_1& p, const Rational& x) {
-  Rational r(0);
-  if (CGAL::is_zero(p)) return r;
-  for (int i = p.degree(); i >= 0; --i) r = r * x + Rational(p[i]);
-  return r;
+  if (CGAL::is_zero(p)) return Rational(0);
+  const Integer &n = x.numerator(), &d = x.denominator();
+  Integer r = p[p.degree()], dk(1);
+  for (int i = p.degree() - 1; i >= 0; --i) {
+    dk *= d;
+    r = r * n + p[i] * dk;
+  }
+  return Rational(r, dk);
 }
 
 /*!

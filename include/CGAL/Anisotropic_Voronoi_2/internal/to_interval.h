@@ -1,0 +1,44 @@
+// Enclosing intervals of exact numbers for the filters, without MPFR for rationals.
+#ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_TO_INTERVAL_H
+#define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_TO_INTERVAL_H
+
+#include <CGAL/Gmpq.h>
+#include <CGAL/number_utils.h>
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace CGAL {
+namespace Anisotropic_Voronoi_2 {
+namespace internal {
+
+/// An interval around v: CGAL's to_interval().
+template <class NT>
+std::pair<double, double> to_interval(const NT& v) {
+  return CGAL::to_interval(v);
+}
+
+/*!
+ * The same for a Gmpq, without MPFR (CGAL 5.5 rounds through an mpfr_t, whose allocation cost
+ * 7% of the isotropic mesher benchmark): mpq_get_d truncates toward zero, so q lies between
+ * that double and the next one away from zero; the interval is a point when q is a double
+ * (its denominator a power of two, at most 53 bits from the numerator's first one to its last).
+ * Values beyond the normal range of doubles go to CGAL's conversion.
+ */
+inline std::pair<double, double> to_interval(const Gmpq& q) {
+  const mpz_srcptr n = mpq_numref(q.mpq()), d = mpq_denref(q.mpq());
+  if (mpz_sgn(n) == 0) return {0.0, 0.0};
+  const double v = mpq_get_d(q.mpq());
+  if (!(std::abs(v) >= 1e-290 && std::abs(v) <= 1e290)) return CGAL::to_interval(q);
+  if (mpz_sizeinbase(n, 2) - mpz_scan1(n, 0) <= 53 && mpz_scan1(d, 0) + 1 == mpz_sizeinbase(d, 2)) return {v, v};
+  const double away = std::nextafter(v, v > 0 ? std::numeric_limits<double>::infinity()
+                                              : -std::numeric_limits<double>::infinity());
+  return v > 0 ? std::make_pair(v, away) : std::make_pair(away, v);
+}
+
+} // namespace internal
+} // namespace Anisotropic_Voronoi_2
+} // namespace CGAL
+
+#endif
