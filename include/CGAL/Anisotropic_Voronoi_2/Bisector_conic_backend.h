@@ -78,9 +78,6 @@ public:
     std::vector<boost::variant<Point_2, X_monotone_curve_2>> parts;
     traits_.make_x_monotone_2_object()(Curve_2(std::make_shared<const Conic_2>(z), x0, y0, x1, y1),
                                        std::back_inserter(parts));
-    // A line that is neither horizontal nor vertical (most bisectors of equal metrics) cannot
-    // run along a side.
-    const bool slanted_line = z[0] == 0 && z[1] == 0 && z[2] == 0 && z[3] != 0 && z[4] != 0;
     for (const auto& part : parts) {
       if (const Point_2* p = boost::get<Point_2>(&part)) {
         *out++ = Curve_or_point(*p);
@@ -88,9 +85,7 @@ public:
       }
       const X_monotone_curve_2& cv = boost::get<X_monotone_curve_2>(part);
       bool on_side;
-      if (slanted_line) {
-        on_side = false;
-      } else if (cv.is_vertical()) {
+      if (cv.is_vertical()) {
         on_side = compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL;
       } else {
         const Algebraic_x q(internal::bisector_conic::rational_between(cv.left().x(), cv.right().x()));
