@@ -261,11 +261,16 @@ TEST(Diagram, StrongAnisotropyBreaksTheWedgeConditions) {
 }
 
 TEST(Diagram, WedgeAtExactPointsAgreesWithRationalPredicate) {
-  // The envelope traits decide wedge membership at arrangement points by signs at algebraic
-  // points; at rational points this must match the rational predicate of the geometric traits.
+  // is_wedged() decides wedge membership at arrangement points (Voronoi vertices, points of
+  // arcs) by the signs of the wedge's linear forms, from the point's interval box or the
+  // backend; at rational points this must match the rational predicate of the geometric traits.
   const std::vector<Site> s = random_sites(5, 6);
   Diagram::Envelope_traits traits(K::Iso_rectangle_2(Point(0, 0), Point(1, 1)));
-  const auto exact = traits.has_on_wedge_2_object();
+  auto exact = [&](const Site& v, const Site& w, const Diagram::Arr_point_2& q) {
+    namespace internal = CGAL::Anisotropic_Voronoi_2::internal;
+    return internal::in_wedge(internal::wedge_forms(Diagram::Geom_traits().construct_wedge_lines_2_object()(v, w)),
+                              traits.backend(), q, traits.backend().to_interval(q));
+  };
   const auto rational = Diagram::Geom_traits().has_on_wedge_2_object();
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> U(-1, 2);

@@ -122,10 +122,9 @@ public:
     : X_(with_hull(checked(X))), traits_(traits), criteria_(criteria), domain_(X_), max_sites_(max_sites) {
     std::vector<Site_2> sites;
     for (const Point_2& p : X_.vertices) {
-      size_metric_.push_back(traits_.size_metric(p));
-      sites.emplace_back(p, traits_.diagram_metric(size_metric_.back()));
-      approx_.push_back(traits_.approximate_site_2_object()(sites.back()));
-      reach_.push_back(Anisotropic_Voronoi_2::internal::site_reach(sites.back()));
+      const Prepared_site c = prepare(p);
+      keep(c);
+      sites.push_back(c.site);
     }
     // Section 9: "The algorithm works equally well whether D is a true anisotropic Voronoi
     // diagram or a loose" one. A loose diagram of the box, with the vertices inserted in
@@ -242,6 +241,31 @@ private:
   typedef typename Traits::Site_approximation Site_approximation;
   typedef Anisotropic_Voronoi_2::internal::Site_reach Reach;
 
+  // What the filters keep of each site.
+  struct Site_filter {
+    Site_approximation approx;
+    Reach reach;
+  };
+
+  // A site about to be inserted (or vetoed), with its size metric M and its filter.
+  struct Prepared_site {
+    Metric_2 size_metric;
+    Site_2 site;
+    Site_filter filter;
+  };
+
+  Prepared_site prepare(const Point_2& p) const {
+    const Metric_2 M = traits_.size_metric(p);
+    const Site_2 s(p, traits_.diagram_metric(M));
+    return {M, s, {traits_.approximate_site_2_object()(s), Anisotropic_Voronoi_2::internal::site_reach(s)}};
+  }
+
+  // Records what the mesher keeps of a site the diagram now has.
+  void keep(const Prepared_site& c) {
+    size_metric_.push_back(c.size_metric);
+    filter_.push_back(c.filter);
+  }
+
   struct Subsegment {
     std::size_t a, b, segment; // sites at the ends; the input segment it is part of
     FT ta, tb;                 // their parameters along the input segment
@@ -264,12 +288,13 @@ private:
   }
 
   bool encroaches(std::size_t w, const Subsegment& s) const {
-    return encroaches(diagram_->sites()[w], approx_[w], reach_[w], s);
+    return encroaches(diagram_->sites()[w], filter_[w], s);
   }
-  bool encroaches(const Site_2& w, const Site_approximation& wi, const Reach& wr, const Subsegment& s) const {
+  bool encroaches(const Site_2& w, const Site_filter& wf, const Subsegment& s) const {
     const auto& sites = diagram_->sites();
-    return Anisotropic_Voronoi_2::internal::may_encroach(wr, reach_[s.a], reach_[s.b]) &&
-           traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b], wi, approx_[s.a], approx_[s.b]);
+    const Site_filter &af = filter_[s.a], &bf = filter_[s.b];
+    return Anisotropic_Voronoi_2::internal::may_encroach(wf.reach, af.reach, bf.reach) &&
+           traits_.is_encroached_2_object()(w, sites[s.a], sites[s.b], wf.approx, af.approx, bf.approx);
   }
 
   // Splits subsegment i at its rounded anisotropic midpoint, or on a concentric shell around
@@ -300,9 +325,7 @@ private:
     const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
     const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
     subs_[i].alive = false;
-    boost::optional<typename Diagram::Face_const_handle> face; // z's, for the insertion
-    diagram_->locate_near(z, {s.a, s.b}, &face);
-    const std::size_t iz = insert_site(z, marker, face, {s.a, s.b});
+    const std::size_t iz = insert_site(prepare(z), marker, boost::none, {s.a, s.b});
     ++report_.segment_splits;
     for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
       subs_.push_back(half);
@@ -310,16 +333,12 @@ private:
     }
   }
 
-  // Inserts a site at p and queues the subsegments it encroaches upon; f is the face whose
-  // interior holds p, none if p is on an arc or a vertex of the cells of the sites `near`.
-  std::size_t insert_site(const Point_2& p, int marker, const boost::optional<typename Diagram::Face_const_handle>& f,
+  // Inserts c and queues the subsegments it encroaches upon; f is the face whose interior
+  // holds it if known, else it is located from the cells of the sites `near`.
+  std::size_t insert_site(const Prepared_site& c, int marker, const boost::optional<typename Diagram::Face_const_handle>& f,
                           const std::vector<std::size_t>& near) {
-    const Metric_2 M = traits_.size_metric(p);
-    const Site_2 s(p, traits_.diagram_metric(M));
-    const std::size_t i = f ? diagram_->insert(s, *f) : diagram_->insert(s, near);
-    size_metric_.push_back(M);
-    approx_.push_back(traits_.approximate_site_2_object()(s));
-    reach_.push_back(Anisotropic_Voronoi_2::internal::site_reach(s));
+    const std::size_t i = f ? diagram_->insert(c.site, *f) : diagram_->insert(c.site, near);
+    keep(c);
     marker_.push_back(marker);
     report_.sites = diagram_->sites().size();
     for (std::size_t j = 0; j < subs_.size(); ++j)
@@ -349,12 +368,10 @@ private:
       }
       ++report_.rounding_failures;
     }
-    const Site_2 s(p, traits_.diagram_metric(traits_.size_metric(p)));
-    const Site_approximation si = traits_.approximate_site_2_object()(s);
-    const Reach sr = Anisotropic_Voronoi_2::internal::site_reach(s);
+    const Prepared_site c = prepare(p);
     bool vetoed = false;
     for (std::size_t j = 0; j < subs_.size(); ++j)
-      if (subs_[j].alive && encroaches(s, si, sr, subs_[j])) {
+      if (subs_[j].alive && encroaches(c.site, c.filter, subs_[j])) {
         encroached_.push_back(j);
         vetoed = true;
       }
@@ -362,10 +379,10 @@ private:
       ++report_.vetoed;
       const std::size_t j = encroached_.front();
       encroached_.pop_front();
-      split(j, &s);
+      split(j, &c.site);
       return true;
     }
-    insert_site(p, 0, face, v.owners);
+    insert_site(c, 0, face, v.owners);
     ++report_.violators_inserted;
     if (v.on_arc) ++report_.arc_violators;
     return true;
@@ -594,8 +611,7 @@ private:
   std::size_t max_sites_;
   std::unique_ptr<Diagram> diagram_;
   std::vector<Metric_2> size_metric_;
-  std::vector<Site_approximation> approx_; // of each site, for the filters
-  std::vector<Reach> reach_;                // of each site, for may_encroach()
+  std::vector<Site_filter> filter_; // of each site
   std::vector<int> marker_;
   std::vector<Subsegment> subs_;
   std::vector<std::size_t> segments_at_; // input segments at each input vertex

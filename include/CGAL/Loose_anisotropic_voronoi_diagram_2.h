@@ -168,16 +168,20 @@ private:
     std::vector<Face_handle> anchor;                           // by site
     std::map<const void*, std::vector<std::size_t>> anchored; // the sites a face is anchor of
     void add_anchor(Face_handle f) { // of the next site
-      anchored[&*f].push_back(anchor.size());
       anchor.push_back(f);
+      anchored[&*f].push_back(anchor.size() - 1);
+    }
+    // Anchors site i at f (the caller drops i from the list of its former anchor).
+    void move_anchor(std::size_t i, Face_handle f) {
+      anchor[i] = f;
+      anchored[&*f].push_back(i);
     }
     void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
       const auto it = anchored.find(&*f2); // f1 remains, f2 is deleted
       if (it == anchored.end()) return;
-      for (std::size_t i : it->second) anchor[i] = f1;
-      std::vector<std::size_t>& to = anchored[&*f1];
-      to.insert(to.end(), it->second.begin(), it->second.end());
+      const std::vector<std::size_t> moving = std::move(it->second);
       anchored.erase(it);
+      for (std::size_t i : moving) move_anchor(i, f1);
     }
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
@@ -492,10 +496,7 @@ private:
         if (!to && this->has_owner(n) && this->owner(n) == i) to = n;
       });
       if (!to) stay.push_back(i);
-      else {
-        observer_.anchor[i] = *to;
-        observer_.anchored[&**to].push_back(i);
-      }
+      else observer_.move_anchor(i, *to);
     }
     if (stay.empty()) observer_.anchored.erase(it);
     else it->second = stay;

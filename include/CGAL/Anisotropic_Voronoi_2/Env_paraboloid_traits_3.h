@@ -4,7 +4,6 @@
 #define CGAL_ANISOTROPIC_VORONOI_2_ENV_PARABOLOID_TRAITS_3_H
 
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
-#include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Object.h>
 
@@ -157,19 +156,6 @@ public:
     }
   };
 
-  /// Wedge membership (Definition 2) at an exact point of the arrangement, such as a Voronoi
-  /// vertex: the signs of the two linear forms of Construct_wedge_lines_2 at the point, from
-  /// the point's interval box when it decides them, else from the backend.
-  struct Has_on_wedge_2 {
-    const Self* t;
-    bool operator()(const typename Geometry::Site_2& v, const typename Geometry::Site_2& w,
-                    const Point_2& q) const {
-      return internal::in_wedge(internal::wedge_forms(typename Geometry::Construct_wedge_lines_2()(v, w)),
-                                t->backend_, q, t->backend_.to_interval(q));
-    }
-  };
-
-  Has_on_wedge_2 has_on_wedge_2_object() const { return {this}; }
   Make_xy_monotone_3 make_xy_monotone_3_object() const { return {}; }
   Construct_projected_boundary_2 construct_projected_boundary_2_object() const { return {this}; }
   Construct_projected_intersections_2 construct_projected_intersections_2_object() const {

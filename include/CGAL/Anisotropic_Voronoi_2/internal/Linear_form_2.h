@@ -6,6 +6,7 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LINEAR_FORM_2_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LINEAR_FORM_2_H
 
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
 #include <array>
@@ -19,8 +20,8 @@ class Linear_form_2 {
 public:
   Linear_form_2(const FT& a, const FT& b, const FT& c)
     : exact_{{a, b, c}},
-      approx_{{Interval_nt<>(CGAL::to_interval(a)), Interval_nt<>(CGAL::to_interval(b)),
-               Interval_nt<>(CGAL::to_interval(c))}} {}
+      approx_{{Interval_nt<>(internal::to_interval(a)), Interval_nt<>(internal::to_interval(b)),
+               Interval_nt<>(internal::to_interval(c))}} {}
   explicit Linear_form_2(const std::array<FT, 3>& l) : Linear_form_2(l[0], l[1], l[2]) {}
 
   const std::array<FT, 3>& coefficients() const { return exact_; }

@@ -15,6 +15,7 @@
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_CELL_BOUNDS_H
 
 #include <CGAL/Anisotropic_metric_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
@@ -68,7 +69,7 @@ public:
   const std::vector<Box_2>& rectangles() const { return rects_; }
 
 private:
-  static I to_i(const FT& v) { return I(CGAL::to_interval(v)); }
+  static I to_i(const FT& v) { return I(internal::to_interval(v)); }
   static double lerp_d(const FT& a, const FT& b, double t) {
     return CGAL::to_double(a) + (CGAL::to_double(b) - CGAL::to_double(a)) * t;
   }
