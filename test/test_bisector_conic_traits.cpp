@@ -435,6 +435,59 @@ TEST(CertifiedRoots, NearlyDoubleRootsAndRootsAtTheEnds) {
   EXPECT_EQ(BC::real_roots(ends, BC::Algebraic_x(Q(0)), BC::Algebraic_x(Q(1))).size(), 3u);
 }
 
+// The bisection's enclosures of p and p' on a range (centred at its midpoint) contain the
+// exact values at points of the range, in every rounding mode the caller may have left.
+TEST(CertifiedRoots, CentredEnclosuresContainTheValues) {
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> coefficient(-1000, 1000), degree(2, 8);
+  std::uniform_real_distribution<double> U(-3, 3);
+  int misses = 0, tight = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_UPWARD})
+    for (int n = 0; n < 300; ++n) {
+      std::vector<Z> c(degree(rng) + 1);
+      for (Z& z : c) z = Z(coefficient(rng));
+      if (c.back() == 0) c.back() = 1;
+      std::vector<Z> d;
+      for (std::size_t i = 1; i < c.size(); ++i) d.push_back(Z(int(i)) * c[i]);
+      const Poly p(c.begin(), c.end()), dp(d.begin(), d.end());
+      double a = U(rng), b = U(rng);
+      if (a > b) std::swap(a, b);
+      if (n % 3 == 0) b = std::nextafter(a, 4.0) + std::ldexp(std::abs(a), -30); // a narrow one
+      BC::Interval value, slope;
+      CGAL::FPU_set_cw(mode);
+      BC::centred_enclosures(BC::to_ia(p), a, b, value, slope);
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      for (int k = 0; k <= 16; ++k) {
+        const Q x = Q(a) + (Q(b) - Q(a)) * Q(k, 16);
+        const Q px = BC::evaluate(p, x), dpx = BC::evaluate(dp, x);
+        if (!(Q(value.inf()) <= px && px <= Q(value.sup()))) ++misses;
+        if (!(Q(slope.inf()) <= dpx && dpx <= Q(slope.sup()))) ++misses;
+      }
+      tight += value.inf() > 0 || value.sup() < 0;
+    }
+  EXPECT_EQ(misses, 0);
+  EXPECT_GT(tight, 100); // and they are not the whole line
+}
+
+// Four roots 2^-10 apart near 1/2 (not doubles), as the resultants of thin bisectors have
+// them: Horner's rule on a range around them overestimates by the size of the coefficients,
+// so the bisection could neither discard nor certify its pieces before its budget ran out
+// (checked: it fails so); centred at each piece's midpoint, the enclosures separate the roots
+// in the filter.
+TEST(CertifiedRoots, ClusteredRootsAwayFromZeroStayInTheFilter) {
+  Poly p(Z(1));
+  for (int k = 0; k < 4; ++k) p *= linear(3 * 1024, 3 * (512 + k) + 1);
+  AV::Bisector_conic_filter::reset_failures();
+  const auto roots = BC::real_roots(p, BC::Algebraic_x(Q(0)), BC::Algebraic_x(Q(1)));
+  EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u);
+  ASSERT_EQ(roots.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NE(roots[k].first.certified_polynomial(), nullptr); // isolated in the filter
+    EXPECT_EQ(BC::compare(roots[k].first, Q(3 * (512 + k) + 1, 3 * 1024)), CGAL::EQUAL);
+  }
+  expect_same_roots(p, Q(0), Q(1));
+}
+
 TEST(CertifiedRoots, EqualityWithoutTheKernel) {
   const Poly two = Poly(Z(-2), Z(0), Z(1)); // sqrt 2 is a root of both p and q
   const Poly p = two * linear(1, 3), q = two * linear(1, -5);

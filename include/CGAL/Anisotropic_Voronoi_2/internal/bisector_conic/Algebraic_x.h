@@ -231,6 +231,30 @@ inline bool newton_bracket(const std::vector<Interval>& v, const std::vector<Int
 }
 
 /*!
+ * Enclosures of p and p' on [a, b] in the centred form at the midpoint m: p(m + t) is the sum
+ * of c_k t^k over t in [a - m, b - m], its Taylor coefficients c_k made by Horner's shifts in
+ * intervals. Horner's rule on [a, b] itself overestimates by about sum |p_k| |x|^k, which for
+ * roots clustered away from 0 (the resultants of thin bisectors) left the bisection below
+ * unable to discard or certify pieces until its budget ran out: on polar2 it split 107 million
+ * pieces in 185,000 calls, 19,000 of which gave up; with these enclosures 0.3 million, none.
+ */
+inline void centred_enclosures(const std::vector<Interval>& p, double a, double b, Interval& value,
+                               Interval& slope) {
+  const Upward_rounding upward;
+  const Fast_interval m(0.5 * a + 0.5 * b), t = Fast_interval(a, b) - m;
+  std::vector<Fast_interval> c;
+  for (const Interval& k : p) c.push_back(fast(k));
+  const std::size_t n = c.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = n; j-- > i;) c[j] += m * c[j + 1];
+  Fast_interval v(0), d(0);
+  for (std::size_t k = n + 1; k-- > 0;) v = v * t + c[k];
+  for (std::size_t k = n; k >= 1; --k) d = d * t + double(k) * c[k];
+  value = safe(v);
+  slope = safe(d);
+}
+
+/*!
  * The real roots of p in the double range [lo, hi], each certified simple and alone in a
  * bracket of doubles with certified opposite signs of p at its ends, in increasing order; or
  * false when intervals cannot certify that (a multiple root, roots closer than the double
@@ -250,10 +274,9 @@ inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, do
     if (budget == 0) return false;
     const Piece j = todo.back();
     todo.pop_back();
-    const Interval range(j.a, j.b);
-    const Interval value = evaluate(v, range);
+    Interval value, slope;
+    centred_enclosures(v, j.a, j.b, value, slope);
     if (value.inf() > 0 || value.sup() < 0) continue;
-    const Interval slope = evaluate(dv, range);
     if (slope.inf() > 0 || slope.sup() < 0) { // monotone: a root iff the signs differ
       if (j.sa == j.sb) continue;
       if (newton_bracket(v, dv, j.a, j.b, j.sa, out)) continue;
