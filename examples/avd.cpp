@@ -27,10 +27,10 @@ typedef std::chrono::steady_clock Clock;
 const char* const usage =
     "usage: avd SITES.txt [--box XMIN YMIN XMAX YMAX] [--backend bisector|algebraic|conic]\n"
     "           [--svg FILE] [--isocontours] [--dual] [--locate POINTS.txt]\n"
-    "           [--method envelope|loose]\n"
+    "           [--method loose|envelope]\n"
     "SITES.txt: one site `x y m11 m12 m22` per line, `#` starts a comment.\n"
-    "--method: envelope computes the true diagram at once (lower envelope); loose inserts\n"
-    "          the sites one by one, in file order, into a loose diagram (Section 8).\n"
+    "--method: loose (the default) inserts the sites one by one, in file order, into a loose\n"
+    "          diagram (Section 8); envelope computes the true diagram at once (lower envelope).\n"
     "--locate: prints, per point `x y` of POINTS.txt, the index of the site owning it (all\n"
     "          tied indices, comma-separated, on an arc or a vertex); the summary then goes\n"
     "          to stderr.\n";
@@ -40,7 +40,7 @@ struct Usage_error : std::runtime_error {
 };
 
 struct Options {
-  std::string sites, svg, locate, backend = "bisector", method = "envelope";
+  std::string sites, svg, locate, backend = "bisector", method = "loose";
   boost::optional<Box> box;
   bool isocontours = false, dual = false, help = false;
 };
@@ -73,7 +73,7 @@ Options parse_options(int argc, char** argv) {
     } else if (a == "--method") {
       o.method = value(i);
       if (o.method != "envelope" && o.method != "loose")
-        throw Usage_error("unknown method '" + o.method + "' (available: envelope, loose)");
+        throw Usage_error("unknown method '" + o.method + "' (available: loose, envelope)");
     } else if (a == "--svg") {
       o.svg = value(i);
     } else if (a == "--locate") {

@@ -35,14 +35,16 @@ if(TARGET avd)
   set(out ${CMAKE_CURRENT_BINARY_DIR})
   avd_cli_test(locate_square 0 "-DARGS=square4.txt|--locate|square4_points.txt"
                -DSTDOUT_FILE=square4.expected "-DSTDERR_REGEX=dual triangles: +2")
-  avd_cli_test(locate_aniso 0 "-DARGS=aniso.txt|--locate|aniso_points.txt"
+  # aniso.txt's true diagram has an orphan, which the loose diagram (the default) need not
+  # have: these answers are the true diagram's.
+  avd_cli_test(locate_aniso 0 "-DARGS=aniso.txt|--method|envelope|--locate|aniso_points.txt"
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=orphans: +1")
   # The default backend is bisector; CGAL's algebraic segment traits give the same answers.
-  avd_cli_test(locate_aniso_algebraic 0 "-DARGS=aniso.txt|--backend|algebraic|--locate|aniso_points.txt"
+  avd_cli_test(locate_aniso_algebraic 0 "-DARGS=aniso.txt|--method|envelope|--backend|algebraic|--locate|aniso_points.txt"
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=backend: +algebraic")
   avd_cli_test(default_algebraic 0 "-DARGS=${PROJECT_SOURCE_DIR}/data/default_sites.txt|--backend|algebraic"
                "-DSTDOUT_REGEX=arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
-  avd_cli_test(locate_aniso_conic 0 "-DARGS=aniso.txt|--backend|conic|--locate|aniso_points.txt"
+  avd_cli_test(locate_aniso_conic 0 "-DARGS=aniso.txt|--method|envelope|--backend|conic|--locate|aniso_points.txt"
                -DSTDOUT_FILE=aniso.expected "-DSTDERR_REGEX=backend: +conic")
   avd_cli_test(locate_square_loose 0 "-DARGS=square4.txt|--method|loose|--locate|square4_points.txt"
                -DSTDOUT_FILE=square4.expected "-DSTDERR_REGEX=method: +loose.*dual triangles: +2")
@@ -51,10 +53,10 @@ if(TARGET avd)
                "-DSVG_REGEX=id=\"dual\"[^>]* d=\"M")
   # The bundled default input, both ways: the same arrangement.
   set(default_sites ${PROJECT_SOURCE_DIR}/data/default_sites.txt)
-  avd_cli_test(default_envelope 0 "-DARGS=${default_sites}"
-               "-DSTDOUT_REGEX=arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
-  avd_cli_test(default_loose 0 "-DARGS=${default_sites}|--method|loose"
-               "-DSTDOUT_REGEX=arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
+  avd_cli_test(default_envelope 0 "-DARGS=${default_sites}|--method|envelope"
+               "-DSTDOUT_REGEX=method: +envelope.*arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
+  avd_cli_test(default_loose 0 "-DARGS=${default_sites}"
+               "-DSTDOUT_REGEX=method: +loose.*arrangement: +V=113 E=161 F=50.*Voronoi vertices: +76")
   avd_cli_test(locate_orphan 0 "-DARGS=orphan.txt|--box|-1|-2|4|2|--locate|orphan_points.txt"
                -DSTDOUT_FILE=orphan.expected "-DSTDERR_REGEX=orphans: +1")
   avd_cli_test(svg_dual 0
