@@ -27,8 +27,8 @@ namespace CGAL {
  * that the face f of s's paraboloid below the current surface meets, by a search across
  * shared edges that crosses an edge only if s may be nearer than the edge's owners somewhere
  * on it; overlay f with G by inserting, for each owner u of G, the bisector of s and u clipped
- * to a box around u's faces in G; give f to s and remove the edges and vertices that became
- * redundant. The search and the clipping boxes are decided with certified intervals; every
+ * to a box around u's faces in G, less its pieces inside faces of other owners; give f to s
+ * and remove the edges and vertices that became redundant. The search and the clipping boxes are decided with certified intervals; every
  * decision that shapes the diagram is exact.
  *
  * The queries are those of `Anisotropic_Voronoi_2::Voronoi_diagram_base_2`, as for the true
@@ -155,16 +155,19 @@ private:
 
   // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
   // curves touch (a curve may also dangle in a face without splitting it), and the edges that
-  // the bisector of the new site and `owner` is made of, pieces split from them included.
+  // the bisector of the new site and `owner` is made of, pieces split from them included
+  // (those of the bisector being inserted also in `fresh`); keeps these records (and the
+  // sets of faces) true when edges are removed or merged.
   // Keeps `anchor`, a face at or beside each site for point location near it: the face that
   // held the site when it was inserted, or the part of it that a split kept, or the face it
   // merged into (and reanchor() moves it off faces that other sites take).
   struct Split_observer : Arr_observer<Base_arrangement> {
     std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
     std::set<Face_handle>* holding = nullptr;  // the faces that held s, and those they split into
-    std::vector<Face_handle>* touched = nullptr;
+    std::set<Face_handle>* touched = nullptr;
     On_bisector* on_bisector = nullptr;
     std::size_t owner = 0;
+    std::vector<Halfedge_handle> fresh;
     std::vector<Face_handle> anchor;                           // by site
     std::map<const void*, std::vector<std::size_t>> anchored; // the sites a face is anchor of
     void add_anchor(Face_handle f) { // of the next site
@@ -177,6 +180,8 @@ private:
       anchored[&*f].push_back(i);
     }
     void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
+      for (std::set<Face_handle>* faces : {searched, holding, touched})
+        if (faces && faces->erase(f2)) faces->insert(f1);
       const auto it = anchored.find(&*f2); // f1 remains, f2 is deleted
       if (it == anchored.end()) return;
       const std::vector<std::size_t> moving = std::move(it->second);
@@ -187,10 +192,10 @@ private:
       nf->set_data(f->surfaces_begin(), f->surfaces_end());
       if (searched && searched->count(f)) searched->insert(nf);
       if (holding && holding->count(f)) holding->insert(nf);
-      if (touched) touched->push_back(nf);
+      if (touched) touched->insert(nf);
     }
     void after_create_edge(Halfedge_handle e) override {
-      if (touched) touched->push_back(e->face());
+      if (touched) touched->insert(e->face());
       if (on_bisector) record(e, owner);
     }
     void after_split_edge(Halfedge_handle e1, Halfedge_handle e2) override {
@@ -198,9 +203,20 @@ private:
       const auto it = on_bisector->find(&*e1);
       if (it != on_bisector->end()) record(e2, it->second);
     }
+    void before_remove_edge(Halfedge_handle e) override { forget(e); }
+    void before_merge_edge(Halfedge_handle, Halfedge_handle e2,
+                           const typename Base::Arr_curve_2&) override {
+      forget(e2); // e1 remains, on the same curve
+    }
     void record(Halfedge_handle e, std::size_t u) {
       (*on_bisector)[&*e] = u;
       (*on_bisector)[&*e->twin()] = u;
+      if (u == owner) fresh.push_back(e);
+    }
+    void forget(Halfedge_handle e) {
+      if (!on_bisector) return;
+      on_bisector->erase(&*e);
+      on_bisector->erase(&*e->twin());
     }
   };
 
@@ -262,7 +278,7 @@ private:
         else it->second = it->second.join(b);
       });
     }
-    std::vector<Face_handle> touched;
+    std::set<Face_handle> touched;
     On_bisector on_bisector;
     const Local_point_location local(*this->arr_, searched, *this->pl_, &stats_.walks);
     {
@@ -280,6 +296,7 @@ private:
       observer_.on_bisector = &on_bisector;
       for (const auto& ub : around) {
         observer_.owner = ub.first;
+        observer_.fresh.clear();
         std::vector<typename Backend::Curve_or_point> parts;
         this->backend().clip_to_box(bisector(ps, ub.first).exact, clip_box(ub.second),
                                     std::back_inserter(parts));
@@ -288,6 +305,15 @@ private:
             CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, local);
             ++stats_.bisectors;
           }
+        // Its pieces inside faces of other owners are redundant (d_s - d_w keeps one sign
+        // across them, w's own bisector with s splits w's faces): removed now, the bisectors
+        // inserted next do not meet them.
+        std::set<Halfedge_handle> foreign;
+        for (Halfedge_handle h : observer_.fresh)
+          if (has_one_owner(h) && this->owner(h->face()) != ub.first)
+            foreign.insert(&*h < &*h->twin() ? h : h->twin());
+        observer_.fresh.clear();
+        remove_edges(foreign);
       }
     }
     stats_.overlay_seconds += lap(t);
@@ -502,21 +528,28 @@ private:
     else it->second = stay;
   }
 
-  // Removes the edges with one owner on both sides among the faces the insertion touched,
-  // with the vertices this leaves isolated, and merges the edges at a vertex of degree two
-  // when they form one curve.
-  void remove_redundant(const std::set<Face_handle>& searched, const std::vector<Face_handle>& touched) {
-    Base_arrangement& arr = *this->arr_;
+  bool has_one_owner(Halfedge_handle h) const {
+    const Face_handle a = h->face(), b = h->twin()->face();
+    return this->has_owner(a) && this->has_owner(b) && this->owner(a) == this->owner(b);
+  }
+
+  // Removes the edges with one owner on both sides among the faces the insertion touched.
+  void remove_redundant(const std::set<Face_handle>& searched, const std::set<Face_handle>& touched) {
     std::set<Halfedge_handle> edges;
     auto collect = [&](Face_handle g) {
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
-        const Face_handle a = h->face(), b = h->twin()->face();
-        if (this->has_owner(a) && this->has_owner(b) && this->owner(a) == this->owner(b))
-          edges.insert(&*h < &*h->twin() ? h : h->twin());
+        if (has_one_owner(h)) edges.insert(&*h < &*h->twin() ? h : h->twin());
       });
     };
     for (Face_handle g : searched) collect(g);
     for (Face_handle g : touched) collect(g);
+    remove_edges(edges);
+  }
+
+  // Removes the edges (one halfedge of each), with the vertices this leaves isolated, and
+  // merges the edges at a vertex of degree two when they form one curve.
+  void remove_edges(const std::set<Halfedge_handle>& edges) {
+    Base_arrangement& arr = *this->arr_;
     // remove_edge() also removes the ends it leaves isolated; track the ends that survive.
     std::set<Vertex_handle> ends;
     for (Halfedge_handle e : edges) {
