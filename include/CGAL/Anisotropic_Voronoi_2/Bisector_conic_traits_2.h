@@ -247,13 +247,15 @@ private:
     }
     if (c1.y().same_as(c2.y())) return EQUAL;
     if (!Bisector_conic_filter::exact_only()) { // slopes -f_x / f_y at p
+      const internal::Upward_rounding upward;
       auto slope = [&p](const Conic_2& f) {
-        const Interval x = p.x_interval(), y = p.y_interval();
-        const Interval fx = 2 * f.interval(0) * x + f.interval(1) * y + f.interval(3);
-        const Interval fy = f.interval(1) * x + 2 * f.interval(2) * y + f.interval(4);
-        return std::make_pair(fy.inf() > 0 || fy.sup() < 0, fy.inf() > 0 || fy.sup() < 0
-                                                                ? Interval(-fx / fy)
-                                                                : Interval(0));
+        using internal::fast;
+        const internal::Fast_interval x = fast(p.x_interval()), y = fast(p.y_interval());
+        const internal::Fast_interval
+            fx = 2 * fast(f.interval(0)) * x + fast(f.interval(1)) * y + fast(f.interval(3)),
+            fy = fast(f.interval(1)) * x + 2 * fast(f.interval(2)) * y + fast(f.interval(4));
+        const bool decided = fy.inf() > 0 || fy.sup() < 0;
+        return std::make_pair(decided, decided ? internal::safe(-fx / fy) : Interval(0));
       };
       const auto s1 = slope(*c1.support()), s2 = slope(*c2.support());
       if (s1.first && s2.first) {
@@ -282,6 +284,7 @@ private:
 
   // Interval bounding box of an arc: x from its ends, y from the branch over that x-range.
   static std::array<Interval, 2> bbox(const X_monotone_curve_2& c) {
+    const internal::Upward_rounding upward; // for the branch's enclosure
     const Interval x(c.left().x_interval().inf(), c.right().x_interval().sup());
     Interval y(std::min(c.left().y_interval().inf(), c.right().y_interval().inf()),
                std::max(c.left().y_interval().sup(), c.right().y_interval().sup()));
@@ -298,6 +301,7 @@ private:
   // exact path, which could never certify it.
   static bool unique_pair_overlaps(const Y_formula& y1, const Y_formula& y2, const Algebraic_x& x) {
     if (Bisector_conic_filter::exact_only()) return false;
+    const internal::Upward_rounding upward; // for the branches' enclosures
     auto branches = [&x](const Y_formula& y) {
       std::vector<std::pair<int, Interval>> r;
       for (int s : y.branch() == 0 ? std::vector<int>{0} : std::vector<int>{1, -1}) {
@@ -331,6 +335,7 @@ private:
                                   OutputIterator oi) {
     const Compare_xy_2 cxy;
     if (!Bisector_conic_filter::exact_only()) {
+      const internal::Upward_rounding upward; // for all the enclosures below
       const auto b1 = bbox(c1), b2 = bbox(c2);
       for (int i : {0, 1})
         if (b1[i].sup() < b2[i].inf() || b2[i].sup() < b1[i].inf()) return oi;
@@ -385,8 +390,7 @@ private:
     // is linear (two lines: a rational root, on which later predicates are cheaper).
     std::vector<std::pair<Algebraic_x, int>> roots;
     auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
-    const internal::bisector_conic::Interval_polynomial ri =
-        internal::bisector_conic::resultant_y_interval(f, g);
+    const std::vector<Interval> ri = internal::bisector_conic::resultant_y_interval(f, g);
     if (ri.size() <= 2 || !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots))
       roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
     for (const auto& r : roots) {

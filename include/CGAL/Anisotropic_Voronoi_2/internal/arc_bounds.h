@@ -6,6 +6,8 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <array>
 #include <utility>
@@ -63,7 +65,7 @@ inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
 inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
                                const Interval_box& b, int depth = 10, int budget = 64) {
   const Upward_rounding upward; // once for all the evaluations
-  std::vector<std::pair<Interval_box, int>> todo = {{b, 0}};
+  boost::container::small_vector<std::pair<Interval_box, int>, 16> todo = {{b, 0}};
   while (!todo.empty()) {
     const Interval_box c = todo.back().first;
     const int level = todo.back().second;
@@ -100,28 +102,31 @@ Interval_box conic_arc_box(const Coefficients& f, const Interval_conic& fi, cons
                            const Interval_box& q, bool vertical) {
   Interval_box r = p.join(q);
   if (vertical || f[0] == 0) return r;
-  const Interval &a = fi[0], &b = fi[1], &c = fi[2], &d = fi[3], &e = fi[4], &g = fi[5];
-  Interval L = 4 * a * c - square(b), B = 4 * a * e - 2 * b * d, C = 4 * a * g - square(d);
+  typedef Fast_interval I;
+  const Upward_rounding upward; // for all the operations
+  const I a = fast(fi[0]), b = fast(fi[1]), c = fast(fi[2]), d = fast(fi[3]), e = fast(fi[4]),
+          g = fast(fi[5]);
+  I L = 4 * a * c - square(b), B = 4 * a * e - 2 * b * d, C = 4 * a * g - square(d);
   if (L.inf() <= 0 && L.sup() >= 0) { // an exact zero converts to [0, 0]
-    L = interval(4 * f[0] * f[2] - f[1] * f[1]);
-    B = interval(4 * f[0] * f[4] - 2 * f[1] * f[3]);
-    C = interval(4 * f[0] * f[5] - f[3] * f[3]);
+    L = fast(interval(4 * f[0] * f[2] - f[1] * f[1]));
+    B = fast(interval(4 * f[0] * f[4] - 2 * f[1] * f[3]));
+    C = fast(interval(4 * f[0] * f[5] - f[3] * f[3]));
   }
   const bool linear = L.inf() == 0 && L.sup() == 0;
-  std::array<Interval, 2> ys;
+  std::array<I, 2> ys;
   int n = 0;
   if (!linear) { // a root interval that L or the discriminant straddling 0 makes wide is still safe
-    const Interval disc = square(B) - 4 * L * C;
+    const I disc = square(B) - 4 * L * C;
     if (disc.sup() < 0) return r;
-    const Interval s = sqrt(Interval((std::max)(disc.inf(), 0.0), disc.sup()));
+    const I s = CGAL::sqrt(I((std::max)(disc.inf(), 0.0), disc.sup()));
     ys[n++] = (-B + s) / (2 * L);
     ys[n++] = (-B - s) / (2 * L);
   } else if (B.inf() != 0 || B.sup() != 0) {
     ys[n++] = -C / B;
   }
   for (int i = 0; i < n; ++i) {
-    const Interval x = -(b * ys[i] + d) / (2 * a);
-    if (x.sup() >= r.x.inf() && x.inf() <= r.x.sup()) r = r.join({r.x, ys[i]});
+    const I x = -(b * ys[i] + d) / (2 * a);
+    if (x.sup() >= r.x.inf() && x.inf() <= r.x.sup()) r = r.join({r.x, safe(ys[i])});
   }
   return r;
 }

@@ -9,6 +9,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Algebraic_kernel_d_1.h>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/optional.hpp>
 
 #include <cmath>
@@ -242,7 +243,7 @@ inline void centred_enclosures(const std::vector<Interval>& p, double a, double 
                                Interval& slope) {
   const Upward_rounding upward;
   const Fast_interval m(0.5 * a + 0.5 * b), t = Fast_interval(a, b) - m;
-  std::vector<Fast_interval> c;
+  boost::container::small_vector<Fast_interval, 8> c; // on the stack: one per piece
   for (const Interval& k : p) c.push_back(fast(k));
   const std::size_t n = c.size() - 1;
   for (std::size_t i = 0; i < n; ++i)
@@ -269,7 +270,7 @@ inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, do
   struct Piece { double a, b; Sign sa, sb; };
   const Sign slo = certified_sign(v, lo), shi = certified_sign(v, hi);
   if (slo == ZERO || shi == ZERO) return false;
-  std::vector<Piece> todo = {{lo, hi, slo, shi}};
+  boost::container::small_vector<Piece, 16> todo = {{lo, hi, slo, shi}};
   for (int budget = 4000; !todo.empty(); --budget) {
     if (budget == 0) return false;
     const Piece j = todo.back();
@@ -381,7 +382,7 @@ inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
     if ((i.inf() >= j.inf() && i.sup() <= j.sup()) || (j.inf() >= i.inf() && j.sup() <= i.sup()))
       return EQUAL;
     const auto f = a.curves();
-    const Interval_polynomial r = resultant_y_interval(*f.first, *f.second);
+    const std::vector<Interval> r = resultant_y_interval(*f.first, *f.second);
     const Sign s0 = certified_sign(r, std::max(i.inf(), j.inf())),
                s1 = certified_sign(r, std::min(i.sup(), j.sup()));
     if (s0 != ZERO && s1 == -s0) return EQUAL;

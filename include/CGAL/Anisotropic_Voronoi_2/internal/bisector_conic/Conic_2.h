@@ -56,34 +56,53 @@ inline Interval scaled_interval(const Integer& z, long top) {
   return Interval(std::ldexp(std::min(d, u), int(s)), std::ldexp(std::max(d, u), int(s)));
 }
 
-/// An interval polynomial (coefficients by increasing degree), with the ring operations the
-/// resultant formula needs: it encloses the polynomial computed from any coefficients inside.
-struct Interval_polynomial : std::vector<Interval> {
-  Interval_polynomial() = default;
-  Interval_polynomial(std::initializer_list<Interval> c) : std::vector<Interval>(c) {}
-  explicit Interval_polynomial(std::size_t n) : std::vector<Interval>(n, Interval(0)) {}
+/// An interval polynomial of degree at most 4 (coefficients by increasing degree), with the
+/// ring operations the resultant formula needs: it encloses the polynomial computed from any
+/// coefficients inside. For use only while an Upward_rounding is alive (Fast_interval), with
+/// the coefficients in place: one resultant makes a dozen of these.
+class Interval_polynomial {
+public:
+  static constexpr std::size_t capacity = 5;
+  Interval_polynomial(std::initializer_list<Interval> c) : n_(c.size()) {
+    CGAL_precondition(c.size() <= capacity);
+    std::transform(c.begin(), c.end(), c_.begin(), [](const Interval& i) { return fast(i); });
+  }
+  /// The coefficients, less the leading ones that are exactly zero.
+  std::vector<Interval> coefficients() const {
+    std::size_t n = n_;
+    while (n > 0 && c_[n - 1].inf() == 0 && c_[n - 1].sup() == 0) --n;
+    std::vector<Interval> r;
+    for (std::size_t i = 0; i < n; ++i) r.push_back(safe(c_[i]));
+    return r;
+  }
+
   friend Interval_polynomial operator*(const Interval_polynomial& a, const Interval_polynomial& b) {
-    if (a.empty() || b.empty()) return {};
-    const Upward_rounding upward;
-    std::vector<Fast_interval> r(a.size() + b.size() - 1, Fast_interval(0));
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += fast(a[i]) * fast(b[j]);
-    Interval_polynomial p;
-    for (const Fast_interval& c : r) p.push_back(safe(c));
-    return p;
+    CGAL_precondition(a.n_ > 0 && b.n_ > 0 && a.n_ + b.n_ - 1 <= capacity);
+    Interval_polynomial r(a.n_ + b.n_ - 1);
+    for (std::size_t i = 0; i < a.n_; ++i)
+      for (std::size_t j = 0; j < b.n_; ++j) r.c_[i + j] += a.c_[i] * b.c_[j];
+    return r;
   }
   friend Interval_polynomial operator-(const Interval_polynomial& a, const Interval_polynomial& b) {
-    Interval_polynomial r(std::max(a.size(), b.size()));
-    for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
-    for (std::size_t i = 0; i < b.size(); ++i) r[i] -= b[i];
+    Interval_polynomial r(a, b);
+    for (std::size_t i = 0; i < b.n_; ++i) r.c_[i] -= b.c_[i];
     return r;
   }
   friend Interval_polynomial operator+(const Interval_polynomial& a, const Interval_polynomial& b) {
-    Interval_polynomial r(std::max(a.size(), b.size()));
-    for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
-    for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
+    Interval_polynomial r(a, b);
+    for (std::size_t i = 0; i < b.n_; ++i) r.c_[i] += b.c_[i];
     return r;
   }
+
+private:
+  explicit Interval_polynomial(std::size_t n) : n_(n) { c_.fill(Fast_interval(0)); }
+  // a, of the size of the larger of a and b.
+  Interval_polynomial(const Interval_polynomial& a, const Interval_polynomial& b)
+    : Interval_polynomial((std::max)(a.n_, b.n_)) {
+    std::copy(a.c_.begin(), a.c_.begin() + a.n_, c_.begin());
+  }
+  std::array<Fast_interval, capacity> c_;
+  std::size_t n_;
 };
 
 /// Interval Horner evaluation (coefficients by increasing degree).
@@ -187,7 +206,8 @@ public:
     const Fast_interval t = y1(x);
     return t * t - 4 * fast(ik_[2]) * y0(x);
   }
-  /// The interval polynomials c, y1 and y0 (scaled as interval()).
+  /// The interval polynomials c, y1 and y0 (scaled as interval()), while an Upward_rounding
+  /// is alive.
   Interval_polynomial y2_interval() const { return {ik_[2]}; }
   Interval_polynomial y1_interval() const { return {ik_[4], ik_[1]}; }
   Interval_polynomial y0_interval() const { return {ik_[5], ik_[3], ik_[0]}; }
@@ -227,20 +247,22 @@ inline bool is_combination(const Conic_2& h, const Conic_2& f, const Conic_2& g)
 /// The pencil of f and g (distinct curves) by its Pluecker coordinates f_i g_j - f_j g_i, made
 /// primitive with a positive first non-zero one: equal for two pairs iff they span one pencil.
 inline std::array<Integer, 15> pencil_coordinates(const Conic_2& f, const Conic_2& g) {
+  // In place in GMP: Integer's operators allocate a new number for every result.
   std::array<Integer, 15> r;
   Integer content(0);
   for (int i = 0, k = 0; i < 6; ++i)
     for (int j = i + 1; j < 6; ++j, ++k) {
-      r[k] = f[i] * g[j] - f[j] * g[i];
+      mpz_mul(r[k].mpz(), f[i].mpz(), g[j].mpz());
+      mpz_submul(r[k].mpz(), f[j].mpz(), g[i].mpz());
       mpz_gcd(content.mpz(), content.mpz(), r[k].mpz());
     }
   CGAL_precondition(!CGAL::is_zero(content));
   for (const Integer& z : r)
     if (!CGAL::is_zero(z)) {
-      if (CGAL::is_negative(z)) content = -content;
+      if (CGAL::is_negative(z)) mpz_neg(content.mpz(), content.mpz());
       break;
     }
-  for (Integer& z : r) z /= content;
+  for (Integer& z : r) mpz_divexact(z.mpz(), z.mpz(), content.mpz());
   return r;
 }
 
@@ -271,14 +293,13 @@ inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
 }
 /// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty),
 /// without the leading coefficients that are exactly zero (those of the exact resultant).
-inline Interval_polynomial resultant_y_interval(const Conic_2& f, const Conic_2& g) {
+inline std::vector<Interval> resultant_y_interval(const Conic_2& f, const Conic_2& g) {
   const int m = f.degree_in_y(), n = g.degree_in_y();
   if (m == 0 || n == 0) return {};
-  const Upward_rounding upward; // once for all the operations
-  Interval_polynomial r = resultant_y(m, n, f.y2_interval(), f.y1_interval(), f.y0_interval(),
-                                      g.y2_interval(), g.y1_interval(), g.y0_interval());
-  while (!r.empty() && r.back().inf() == 0 && r.back().sup() == 0) r.pop_back();
-  return r;
+  const Upward_rounding upward; // for all the operations
+  return resultant_y(m, n, f.y2_interval(), f.y1_interval(), f.y0_interval(), g.y2_interval(),
+                     g.y1_interval(), g.y0_interval())
+      .coefficients();
 }
 
 } // namespace bisector_conic

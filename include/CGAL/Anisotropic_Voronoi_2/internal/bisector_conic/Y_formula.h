@@ -91,6 +91,7 @@ inline Comparison_result compare_y(const Y_formula& y1, const Y_formula& y2, con
   if (y1.same_as(y2)) return EQUAL;
   if (y1.is_constant() && y2.is_constant()) return CGAL::compare(y1.constant(), y2.constant());
   if (!Bisector_conic_filter::exact_only()) {
+    const Upward_rounding upward; // once for both enclosures
     const Interval i1 = y1(x.interval), i2 = y2(x.interval);
     if (i1.sup() < i2.inf()) return SMALLER;
     if (i1.inf() > i2.sup()) return LARGER;
