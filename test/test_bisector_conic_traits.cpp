@@ -550,6 +550,46 @@ TEST(CertifiedRoots, EnclosuresHoldInEveryRoundingMode) {
   EXPECT_GT(branches, 100);
 }
 
+// The resultant in intervals encloses the exact one up to a positive scale: at random
+// rational x its interval sign, where decided, is the exact sign, in every rounding mode;
+// for pairs of degrees 2 and 2, 2 and 1, 1 and 2, 1 and 1 in y.
+TEST(CertifiedRoots, IntervalResultantHasTheExactSigns) {
+  namespace B = AV::internal::bisector_conic;
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> D(-1000, 1000);
+  int decided = 0, wrong = 0, changed = 0, total = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
+    for (int k = 0; k < 400; ++k) {
+      std::array<Z, 6> a, b;
+      for (Z& z : a) z = Z(D(rng));
+      for (Z& z : b) z = Z(D(rng));
+      a[2] = (k % 4 < 2) ? Z(D(rng) | 1) : Z(0); // c = 0: degree 1 in y (e = a[4] != 0 then)
+      b[2] = (k % 2 == 0) ? Z(D(rng) | 1) : Z(0);
+      a[4] = a[4] == 0 ? Z(1) : a[4];
+      b[4] = b[4] == 0 ? Z(1) : b[4];
+      const Conic f(a), g(b);
+      const B::Polynomial_1 exact = B::resultant_y(f, g);
+      CGAL::FPU_set_cw(mode);
+      const std::vector<B::Interval> ri = B::resultant_y_interval(f, g);
+      if (CGAL::FPU_get_cw() != mode) ++changed;
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      ASSERT_EQ(int(ri.size()) - 1, exact.degree()) << "k " << k;
+      for (int j = 0; j < 20; ++j) {
+        const Q x(D(rng), 97);
+        const CGAL::Sign s = CGAL::sign(B::evaluate(exact, x));
+        const B::Interval v = B::evaluate(ri, B::to_ia(x));
+        ++total;
+        if (v.inf() > 0 || v.sup() < 0) {
+          ++decided;
+          if ((v.inf() > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE) != s) ++wrong;
+        }
+      }
+    }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(changed, 0);
+  EXPECT_GT(decided, total * 9 / 10);
+}
+
 TEST(CertifiedRoots, HugeCoefficientsStayInTheFilter) {
   // 2^1100 (x^2 + y^2) - (2^1100 + 1) = 0: a circle of radius just above 1 whose primitive
   // coefficients overflow doubles. Scaled intervals keep every decision in the filter.

@@ -307,4 +307,45 @@ TEST(ArcBounds, NegativeOnTheCurveMatchesExactCirclePoints) {
   EXPECT_GT(certain, 30);
 }
 
+// conic_arc_box against exact points of ellipse arcs (x-monotone upper halves, rationally
+// parametrised): every point of the arc lies in the box, whose ends alone would miss the top
+// when the arc passes it. Run in every rounding mode, which must come back unchanged.
+TEST(ArcBounds, ArcBoxHoldsExactPointsOfEllipseArcs) {
+  namespace I = AV::internal;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-1, 1);
+  auto q = [](double v) { return std::round(v * 1024) / 1024; };
+  int over_the_top = 0, misses = 0, changed = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
+    for (int trial = 0; trial < 200; ++trial) {
+      const FT cx(q(U(rng))), cy(q(U(rng))), r(q(0.6 + U(rng) / 2)), s(q(1.2 + U(rng)));
+      // ((x - cx) / s)^2 + (y - cy)^2 = r^2, at (cx + s r (1 - t^2) / (1 + t^2), cy + 2 r t / (1 + t^2))
+      const std::array<FT, 6> f = {{1 / (s * s), FT(0), FT(1), -2 * cx / (s * s), -2 * cy,
+                                    cx * cx / (s * s) + cy * cy - r * r}};
+      auto at = [&](const FT& t) {
+        const FT d = 1 + t * t;
+        return std::make_pair(cx + s * r * (1 - t * t) / d, cy + 2 * r * t / d);
+      };
+      auto box = [](const std::pair<FT, FT>& p) {
+        return I::Interval_box{I::interval(p.first), I::interval(p.second)};
+      };
+      const int k1 = 1 + int(std::abs(U(rng)) * 150), k2 = k1 + 1 + int(std::abs(U(rng)) * 150);
+      const FT t1(k1, 100), t2(k2, 100); // 0 < t1 < t2: the upper half, x decreasing
+      if (t1 < 1 && t2 > 1) ++over_the_top;
+      CGAL::FPU_set_cw(mode);
+      const I::Interval_box b = I::conic_arc_box(f, I::interval_conic(f), box(at(t1)), box(at(t2)), false);
+      if (CGAL::FPU_get_cw() != mode) ++changed;
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      for (int j = 0; j <= 50; ++j) {
+        const std::pair<FT, FT> p = at(t1 + (t2 - t1) * FT(j, 50));
+        if (p.first < FT(b.x.inf()) || p.first > FT(b.x.sup()) || p.second < FT(b.y.inf()) ||
+            p.second > FT(b.y.sup()))
+          ++misses;
+      }
+    }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(changed, 0);
+  EXPECT_GT(over_the_top, 100);
+}
+
 } // namespace
