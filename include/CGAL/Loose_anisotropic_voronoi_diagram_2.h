@@ -28,8 +28,8 @@ namespace CGAL {
  * shared edges that crosses an edge only if s may be nearer than the edge's owners somewhere
  * on it; overlay f with G by inserting, for each owner u of G, the bisector of s and u clipped
  * to a box around u's faces in G, less its pieces inside faces of other owners; give f to s
- * and remove the edges and vertices that became redundant. The search and the clipping boxes are decided with certified intervals; every
- * decision that shapes the diagram is exact.
+ * and remove the edges and vertices that became redundant. The search and the clipping boxes
+ * are decided with certified intervals; every decision that shapes the diagram is exact.
  *
  * The queries are those of `Anisotropic_Voronoi_2::Voronoi_diagram_base_2`, as for the true
  * diagram `CGAL::Anisotropic_voronoi_diagram_2`, of which a loose diagram can be a copy.
