@@ -391,7 +391,23 @@ private:
     std::vector<std::pair<Algebraic_x, int>> roots;
     auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
     const std::vector<Interval> ri = internal::bisector_conic::resultant_y_interval(f, g);
-    if (ri.size() <= 2 || !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots))
+    // An end of one arc on the other curve (a common end, a Voronoi vertex that the zone
+    // traversal meets again through another bisector) is a common point: its x is a root.
+    auto known = [&](double a, double b) -> const Algebraic_x* {
+      for (const X_monotone_curve_2* c : {&c1, &c2}) {
+        const X_monotone_curve_2& o = c == &c1 ? c2 : c1;
+        for (const Point_2* e : {&c->left(), &c->right()}) {
+          const Algebraic_x& x = e->x();
+          if (x.interval.sup() < a || x.interval.inf() > b) continue;
+          if ((e->is_identical(o.left()) || e->is_identical(o.right()) || e->vanishes(*o.support())) &&
+              internal::bisector_conic::is_the_root_in(ri, a, b, x))
+            return &x;
+        }
+      }
+      return nullptr;
+    };
+    if (ri.size() <= 2 ||
+        !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots, known))
       roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
     for (const auto& r : roots) {
       const Algebraic_x& x = r.first;

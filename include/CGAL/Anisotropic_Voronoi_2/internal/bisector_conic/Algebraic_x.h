@@ -12,6 +12,7 @@
 #include <boost/container/small_vector.hpp>
 #include <boost/optional.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <tuple>
@@ -140,6 +141,8 @@ public:
       return true;
     return *certified_polynomial() == *o.certified_polynomial();
   }
+  /// Copies of one certified root (the same number, however it was reached).
+  bool shares_root(const Algebraic_x& o) const { return root_ && root_ == o.root_; }
   /// The sign of the certified root's polynomial at the bracket's lower end.
   Sign sign_below() const { return root_->sign_at_a; }
 
@@ -322,18 +325,42 @@ inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p
 
 Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b);
 
+/// Whether the root of the polynomial enclosed by v in the bracket [a, b] is k, known to be a
+/// root too: true only if certain, when v has certified opposite signs at the ends of the
+/// hull of [a, b] and k's interval and is monotone there (so that it has one root there).
+inline bool is_the_root_in(const std::vector<Interval>& v, double a, double b, const Algebraic_x& k) {
+  if (k.interval.sup() < a || k.interval.inf() > b) return false;
+  const double lo = (std::min)(a, k.interval.inf()), hi = (std::max)(b, k.interval.sup());
+  const Sign s0 = certified_sign(v, lo), s1 = certified_sign(v, hi);
+  if (s0 == ZERO || s1 != -s0) return false;
+  Interval value, slope;
+  centred_enclosures(v, lo, hi, value, slope);
+  return slope.inf() > 0 || slope.sup() < 0;
+}
+
+/// No root known (for certified_roots).
+struct No_known_root {
+  const Algebraic_x* operator()(double, double) const { return nullptr; }
+};
+
 /// The certified simple roots r with lo <= r <= hi of a polynomial enclosed by v (isolated
 /// slightly beyond the range, so that a root at an end is isolated too), each made by
-/// make(a, b, sign below); false if intervals cannot certify them.
-template <class Make>
+/// make(a, b, sign below), or given by known(a, b): a root in [lo, hi] that is the one in the
+/// bracket [a, b], if it knows one (say the x of an end of an arc on the other curve), which
+/// saves comparing equal numbers; false if intervals cannot certify them.
+template <class Make, class Known = No_known_root>
 bool certified_roots(const std::vector<Interval>& v, const Algebraic_x& lo, const Algebraic_x& hi,
-                     Make make, std::vector<std::pair<Algebraic_x, int>>& r) {
+                     Make make, std::vector<std::pair<Algebraic_x, int>>& r, Known known = {}) {
   if (Bisector_conic_filter::exact_only()) return false;
   std::vector<std::tuple<double, double, Sign>> brackets;
   const double a = lo.interval.inf(), b = hi.interval.sup();
   const double margin = 1e-9 * (std::abs(a) + std::abs(b)) + 1e-300;
   if (!certified_simple_roots(v, a - margin, b + margin, brackets)) return false;
   for (const auto& k : brackets) {
+    if (const Algebraic_x* x = known(std::get<0>(k), std::get<1>(k))) {
+      r.emplace_back(*x, 1);
+      continue;
+    }
     const Algebraic_x x = make(std::get<0>(k), std::get<1>(k), std::get<2>(k));
     if (compare(x, lo) != SMALLER && compare(x, hi) != LARGER) r.emplace_back(x, 1);
   }
@@ -375,6 +402,7 @@ inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
     if (a.interval.inf() > b.interval.sup()) return LARGER;
   }
   if (a.rational && b.rational) return CGAL::compare(a.rational_value(), b.rational_value());
+  if (a.shares_root(b)) return EQUAL;
   if (!Bisector_conic_filter::exact_only() && a.same_pencil(b)) {
     // One polynomial, one simple root in each bracket: equal if one bracket holds the other,
     // or if the polynomial has certified opposite signs at the ends of their overlap.
