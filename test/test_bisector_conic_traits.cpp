@@ -691,21 +691,23 @@ TEST(BisectorConicTraits, ThirdBisectorVanishesAtAVertexWithoutTheExactPath) {
 }
 
 // The common points of the arcs of bisectors (i, j) and (k, l) of the sites s.
-std::vector<Point> vertices_of(const std::vector<Site>& s, int i, int j, int k, int l) {
+// The x-monotone arcs of the bisector of s[a] and s[b] in a box around the sites.
+std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
   const AV::Bisector_conic_backend<K> backend;
   const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
   const K::Iso_rectangle_2 box(KPoint(-4, -4), KPoint(5, 5));
-  auto arcs = [&](int a, int b) {
-    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
-    backend.clip_to_box(bis(s[a], s[b]), box, std::back_inserter(parts));
-    std::vector<Arc> r;
-    for (const auto& p : parts)
-      if (const Arc* c = boost::get<Arc>(&p)) r.push_back(*c);
-    return r;
-  };
+  std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
+  backend.clip_to_box(bis(s[a], s[b]), box, std::back_inserter(parts));
+  std::vector<Arc> r;
+  for (const auto& p : parts)
+    if (const Arc* c = boost::get<Arc>(&p)) r.push_back(*c);
+  return r;
+}
+
+std::vector<Point> vertices_of(const std::vector<Site>& s, int i, int j, int k, int l) {
   std::vector<Point> r;
-  for (const Arc& a : arcs(i, j))
-    for (const Arc& b : arcs(k, l))
+  for (const Arc& a : bisector_arcs(s, i, j))
+    for (const Arc& b : bisector_arcs(s, k, l))
       for (const auto& x : intersections(a, b))
         if (!pt(crossing(x)).x().rational) r.push_back(pt(crossing(x)));
   return r;
@@ -736,6 +738,68 @@ TEST(BisectorConicTraits, OneVertexThroughTwoPairsOfItsBisectorsWithoutTheExactP
       }
   }
   EXPECT_GT(pairs, 3);
+}
+
+// As a zone traversal meets it: the vertex p of sites 0, 1, 2 found on (0, 1) and (1, 2) ends
+// a piece of the arc of (1, 2); the arcs of (0, 2) cross that piece at p (p's curves span
+// (0, 2)): the crossing is p itself, found without the exact path, as the exact path finds it.
+// With site 3 = site 2 moved by 2^-60, the vertex of (0, 1) and (1, 3) ending a piece of
+// (1, 3) is not on (0, 2), although a crossing lies within 2^-60 of it: never taken for it.
+TEST(BisectorConicTraits, AVertexMetAgainThroughAThirdBisector) {
+  const FT tiny = FT(1) / FT(std::ldexp(1.0, 60));
+  int met = 0, near = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::vector<Site> s = random_sites(seed, 3);
+    s.push_back(Site(KPoint(s[2].point.x() + tiny, s[2].point.y()), s[2].metric));
+    for (const Arc& a : bisector_arcs(s, 0, 1))
+      for (const Arc& b : bisector_arcs(s, 1, 3))
+        for (const auto& x : intersections(a, b)) {
+          const Point p = pt(crossing(x));
+          if (p.x().rational) continue;
+          Arc left, right;
+          traits.split_2_object()(b, p, left, right);
+          for (const Arc& c : bisector_arcs(s, 0, 2)) {
+            const auto found = intersections(c, left);
+            for (const auto& y : found) {
+              if (pt(crossing(y)).x_interval().sup() >= p.x_interval().inf() &&
+                  pt(crossing(y)).x_interval().inf() <= p.x_interval().sup())
+                ++near;
+              EXPECT_NE(traits.compare_xy_2_object()(pt(crossing(y)), p), CGAL::EQUAL) << "seed " << seed;
+            }
+            AV::Bisector_conic_filter::set_exact_only(true);
+            EXPECT_EQ(intersections(c, left).size(), found.size()) << "seed " << seed;
+            AV::Bisector_conic_filter::set_exact_only(false);
+          }
+        }
+    for (const Arc& a : bisector_arcs(s, 0, 1))
+      for (const Arc& b : bisector_arcs(s, 1, 2))
+        for (const auto& x : intersections(a, b)) {
+          const Point p = pt(crossing(x));
+          if (p.x().rational) continue;
+          Arc left, right;
+          traits.split_2_object()(b, p, left, right); // left ends at p
+          for (const Arc& c : bisector_arcs(s, 0, 2)) {
+            AV::Bisector_conic_filter::reset_failures();
+            const auto found = intersections(c, left);
+            const std::size_t failures = AV::Bisector_conic_filter::failures();
+            for (const auto& y : found) {
+              const Point& q = pt(crossing(y));
+              if (traits.compare_xy_2_object()(q, p) != CGAL::EQUAL) continue;
+              ++met;
+              EXPECT_TRUE(q.x().shares_root(p.x())) << "seed " << seed;
+              EXPECT_EQ(failures, 0u) << "seed " << seed;
+              AV::Bisector_conic_filter::set_exact_only(true);
+              int exact = 0;
+              for (const auto& z : intersections(c, left))
+                if (traits.compare_xy_2_object()(pt(crossing(z)), p) == CGAL::EQUAL) ++exact;
+              AV::Bisector_conic_filter::set_exact_only(false);
+              EXPECT_EQ(exact, 1) << "seed " << seed;
+            }
+          }
+        }
+  }
+  EXPECT_GT(met, 3);
+  EXPECT_GT(near, 3);
 }
 
 // Moving site 2 by 2^-60 makes a vertex of another pencil, with an x in an overlapping
