@@ -653,26 +653,30 @@ std::array<std::size_t, 3> local_arrangement(const std::vector<Site>& s, const K
   return {{arr.number_of_vertices(), arr.number_of_edges(), arr.number_of_faces()}};
 }
 
+// The x-monotone arcs of the bisector of s[a] and s[b] in a box around the sites.
+std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
+  const AV::Bisector_conic_backend<K> backend;
+  const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
+  const K::Iso_rectangle_2 box(KPoint(-4, -4), KPoint(5, 5));
+  std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
+  backend.clip_to_box(bis(s[a], s[b]), box, std::back_inserter(parts));
+  std::vector<Arc> r;
+  for (const auto& p : parts)
+    if (const Arc* c = boost::get<Arc>(&p)) r.push_back(*c);
+  return r;
+}
+
 // A Voronoi vertex of three sites, made as a crossing of the bisectors of (0, 1) and (1, 2),
 // lies on the bisector of (0, 2), their sum: its sign there is zero without the exact path,
 // and the exact path agrees.
 TEST(BisectorConicTraits, ThirdBisectorVanishesAtAVertexWithoutTheExactPath) {
   const AV::Bisector_conic_backend<K> backend;
   const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
-  const K::Iso_rectangle_2 box(KPoint(-4, -4), KPoint(5, 5));
-  auto arcs = [&](const std::vector<Site>& s, int i, int j) {
-    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
-    backend.clip_to_box(bis(s[i], s[j]), box, std::back_inserter(parts));
-    std::vector<Arc> r;
-    for (const auto& p : parts)
-      if (const Arc* a = boost::get<Arc>(&p)) r.push_back(*a);
-    return r;
-  };
   int vertices = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const std::vector<Site> s = random_sites(seed, 3);
-    for (const Arc& a : arcs(s, 0, 1))
-      for (const Arc& b : arcs(s, 1, 2))
+    for (const Arc& a : bisector_arcs(s, 0, 1))
+      for (const Arc& b : bisector_arcs(s, 1, 2))
         for (const auto& x : intersections(a, b)) {
           const Point& p = pt(crossing(x));
           if (p.x().rational) continue; // rational vertices are cheap anyway
@@ -691,19 +695,6 @@ TEST(BisectorConicTraits, ThirdBisectorVanishesAtAVertexWithoutTheExactPath) {
 }
 
 // The common points of the arcs of bisectors (i, j) and (k, l) of the sites s.
-// The x-monotone arcs of the bisector of s[a] and s[b] in a box around the sites.
-std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
-  const AV::Bisector_conic_backend<K> backend;
-  const auto bis = CGAL::Anisotropic_voronoi_traits_2<K>().construct_bisector_coefficients_2_object();
-  const K::Iso_rectangle_2 box(KPoint(-4, -4), KPoint(5, 5));
-  std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
-  backend.clip_to_box(bis(s[a], s[b]), box, std::back_inserter(parts));
-  std::vector<Arc> r;
-  for (const auto& p : parts)
-    if (const Arc* c = boost::get<Arc>(&p)) r.push_back(*c);
-  return r;
-}
-
 std::vector<Point> vertices_of(const std::vector<Site>& s, int i, int j, int k, int l) {
   std::vector<Point> r;
   for (const Arc& a : bisector_arcs(s, i, j))
