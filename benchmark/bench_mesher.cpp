@@ -1,6 +1,6 @@
 // Timed driver: the anisotropic mesher on bundled domains and metrics, and CGAL's
 // Delaunay_mesher_2 on the same domains for the isotropic case.
-//   bench_mesher [--data DIR] [--max-sites N] [--header] CASE...
+//   bench_mesher [--data DIR] [--max-sites N] [--no-seeds|--seeds] [--header] CASE...
 //   bench_mesher [--data DIR] [--header] --mesh2 R DOMAIN...
 // A CASE is DOMAIN:METRIC[:MAX_RADIUS[:MIN_ANGLE]]: DIR/DOMAIN.poly (default DIR data/poly),
 // a make_metric_field() spec (it may contain ':' itself; the trailing plain numbers are the
@@ -10,7 +10,8 @@
 // at the three vertices and the centroid of every triangle (Criteria::min_angle_degrees on the
 // mesher's sample_metrics), the same at the centroids only, the largest circumradius in the
 // metric over the bound, and whether refinement completed. --header prints the table's header.
-// Options apply to the cases after them (--max-sites 0: no budget). CGAL's modular gcd may also
+// Options apply to the cases after them (--max-sites 0: no budget; with a radius bound the
+// mesher seeds Omega frontally first, as avmesh does, unless --no-seeds). CGAL's modular gcd may also
 // print "UNLUCKY PRIME !!" on stdout; run_mesher.sh keeps the rows only.
 //
 // --mesh2 R: Delaunay_mesher_2 (Epick, criteria B = 0.125, i.e. 20.7 degrees) with the edge bound
@@ -138,7 +139,7 @@ struct Progress {
   }
 };
 
-void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_sites) {
+void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_sites, bool seeds) {
   const Case c = parse_case(arg);
   const AV::Pslg_2<K> X = read_domain(dir, c.domain);
   const Field field = AV::make_metric_field<K>(c.metric);
@@ -146,6 +147,7 @@ void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_
   AV::Bisector_conic_filter::reset_failures();
   const Clock::time_point t0 = Clock::now();
   Mesher mesher(X, Traits(field), criteria, max_sites);
+  if (seeds) mesher.seed_frontally();
   mesher.refine_mesh(Progress{arg});
   const AV::Indexed_mesh_2<K> m = mesher.mesh();
   const double seconds = since(t0);
@@ -158,7 +160,7 @@ void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_
                                             : "yes";
   if (!r.forced_triangles.empty())
     complete += ", " + std::to_string(r.forced_triangles.size()) + " forced by input";
-  print_row("Anisotropic_mesher_2 " + fixed(c.min_angle, 1) + "°", c.domain, c.metric,
+  print_row("Anisotropic_mesher_2 " + fixed(c.min_angle, 1) + "°" + (r.seeds ? ", seeded" : ""), c.domain, c.metric,
             c.max_radius, r.sites, m.triangles.size(), seconds, q, complete);
   std::cerr << arg << ": " << AV::Bisector_conic_filter::failures()
             << " filter failures in the bisector conic traits" << std::endl;
@@ -194,11 +196,14 @@ int main(int argc, char** argv) {
   std::string dir = "data/poly";
   std::size_t max_sites = 0;
   double mesh2 = 0;
+  bool seeds = true;
   try {
     for (int i = 1; i < argc; ++i) {
       if (!std::strcmp(argv[i], "--data") && i + 1 < argc) dir = argv[++i];
       else if (!std::strcmp(argv[i], "--max-sites") && i + 1 < argc) max_sites = std::strtoul(argv[++i], nullptr, 10);
       else if (!std::strcmp(argv[i], "--mesh2") && i + 1 < argc) mesh2 = std::atof(argv[++i]);
+      else if (!std::strcmp(argv[i], "--no-seeds")) seeds = false;
+      else if (!std::strcmp(argv[i], "--seeds")) seeds = true;
       else if (!std::strcmp(argv[i], "--header"))
         std::cout << "| mesher | domain | metric | max radius R | sites | triangles | seconds | "
                      "min angle (°), vertices + centroid | min angle (°), centroid | max radius / R | complete |\n"
@@ -208,7 +213,7 @@ int main(int argc, char** argv) {
         std::cerr << "bench_mesher: unknown option " << argv[i] << "\n";
         return 2;
       } else if (mesh2 > 0) run_mesh2(dir, argv[i], mesh2);
-      else run_mesher(dir, argv[i], max_sites);
+      else run_mesher(dir, argv[i], max_sites, seeds);
     }
   } catch (const AV::Error& e) {
     std::cerr << "bench_mesher: " << e.what() << "\n";

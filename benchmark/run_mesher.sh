@@ -67,11 +67,12 @@ versions=$(dpkg-query -W -f '${Package} ${Version}, ' freefem++ gmsh libcgal-dev
 echo "## $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg); ${versions%, }"
 echo
 # anisotropic DOMAIN METRIC [OPTION...]: the mesher at R = 0.58 (unit edges in the metric, the
-# peers' target), then the peers on the same domain and metric.
+# peers' target), seeded (avmesh's default) and not, then the peers on the same domain and metric.
 anisotropic() {
   domain=$1 metric=$2
   shift 2
   rows "$B" "$@" "$domain:$metric:0.58"
+  rows "$B" "$@" --no-seeds "$domain:$metric:0.58"
   peer "FreeFem++ adaptmesh ×5" "$domain" "$metric" freefem.msh FreeFem++ -nw -v 0 "${metric}_$domain.edp"
   # Like for like: FreeFem++ aims at unit edges and exceeds R; with the metric scaled by
   # 1.05 (max radius / R)^2 it (nearly) meets the bound that ours guarantees.
@@ -88,6 +89,8 @@ rows "$B" --mesh2 0.1 unit_square
 rows "$B" --mesh2 0.01 unit_square
 rows "$B" unit_square:identity:0.1
 rows "$B" unit_square:identity:0.01
+rows "$B" --no-seeds unit_square:identity:0.1
+rows "$B" --no-seeds unit_square:identity:0.01
 anisotropic unit_square linear
 anisotropic unit_square hypshock
 anisotropic ugawg_cube_cylinder_z0 polar2 --max-sites 3000

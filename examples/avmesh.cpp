@@ -31,7 +31,8 @@ typedef std::chrono::steady_clock Clock;
 const char* const usage =
     "usage: avmesh INPUT.poly [--metric SPEC] [--min-angle DEG] [--max-radius R]\n"
     "              [--max-sites N] [--output BASENAME] [--format node,vtu,msh,svg]\n"
-    "              [--svg-diagram] [--convex-hull] [--no-normalize] [--backend bisector|algebraic]\n"
+    "              [--svg-diagram] [--convex-hull] [--no-normalize] [--no-seeds]\n"
+    "              [--backend bisector|algebraic]\n"
     "              [--quiet|--verbose]\n"
     "--min-angle: no angle below DEG degrees as measured by M at the vertices and centroid of\n"
     "             each triangle (default 20, at most 20.7); --max-radius: circumradius in M at\n"
@@ -40,6 +41,8 @@ const char* const usage =
     "--svg-diagram: draw the anisotropic Voronoi diagram under the mesh (like Figure 1).\n"
     "--convex-hull: mesh the convex hull of the input (triangle -c). --no-normalize: define the\n"
     "             diagram by M itself instead of (det M)^(-1/2) M (Section 9's variant).\n"
+    "--no-seeds:  with --max-radius, do not place sites front by front from the boundary\n"
+    "             before refinement (then every site is a split point or a Voronoi vertex).\n"
     "--backend: the arrangement traits of the diagram: this package's filtered conic traits\n"
     "             (default) or CGAL's algebraic segment traits (slower; see the manual).\n"
     "--metric SPEC (default identity):\n";
@@ -52,7 +55,7 @@ struct Options {
   std::string input, metric = "identity", output, formats = "node,svg", backend = "bisector";
   double min_angle = 20, max_radius = 0;
   std::size_t max_sites = 0;
-  bool convex_hull = false, normalize = true, svg_diagram = false, quiet = false, verbose = false,
+  bool convex_hull = false, normalize = true, seeds = true, svg_diagram = false, quiet = false, verbose = false,
        help = false;
 };
 
@@ -95,6 +98,7 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--svg-diagram") o.svg_diagram = true;
     else if (a == "--convex-hull") o.convex_hull = true;
     else if (a == "--no-normalize") o.normalize = false;
+    else if (a == "--no-seeds") o.seeds = false;
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--verbose") o.verbose = true;
     else if (!a.empty() && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
@@ -173,6 +177,7 @@ int run(const Options& o) {
                 << " degrees in the metric at vertex " << w.vertex + first << " "
                 << point_text(X.vertices[w.vertex]) << ", below the " << r.input_angle_bound_degrees
                 << " degrees Theorem 11 needs; small angles there are left as the input forces\n";
+    if (o.seeds) mesher_ptr->seed_frontally();
     mesher_ptr->refine_mesh(Progress{!o.quiet});
   } catch (const AV::Invalid_metric_error& e) {
     throw AV::Error(o.input + ": " + e.what());
@@ -201,7 +206,7 @@ int run(const Options& o) {
               << X.segments.size() << " segments, " << X.holes.size() << " holes)\n"
               << "metric:             " << field.name() << (o.normalize ? " (diagram: det-normalised)" : "") << "\n"
               << "backend:            " << Backend::name() << "\n"
-              << "sites:              " << r.sites << " (" << r.segment_splits << " segment splits, "
+              << "sites:              " << r.sites << " (" << r.seeds << " seeds, " << r.segment_splits << " segment splits, "
               << r.violators_inserted << " violators (" << r.arc_violators << " on arcs), " << r.vetoed
               << " vetoed by encroachment)\n"
               << "splits off midpoint: " << r.splits_moved << " (into the encroaching cell), "

@@ -211,12 +211,9 @@ TEST(Mesher, SmoothFieldOnASquareWithAHole) {
   }
 }
 
-TEST(Mesher, MeshIsTheDualOfTheTrueDiagramOfItsSites) {
-  const Field field{[](double x, double) { return std::array<double, 3>{{1 + 3 * x, 0.5 * x, 1}}; }};
-  Mesher mesher(unit_square(), Traits(field), Criteria(20, 0.35));
-  mesher.refine_mesh();
-  const Mesh m = mesher.mesh();
-  // The envelope (true) diagram of the same sites, built from scratch.
+// The mesh of the unit square is the dual of the envelope (true) diagram of its sites, built
+// from scratch, and every Voronoi arc and vertex in Omega is wedged.
+void expect_dual_of_the_true_diagram(const Mesher& mesher, const Mesh& m) {
   const std::vector<CGAL::Anisotropic_site_2<K>>& sites = mesher.diagram().sites();
   const CGAL::Anisotropic_voronoi_diagram_2<K> truth(sites.begin(), sites.end(), mesher.diagram().box());
   EXPECT_TRUE(truth.orphans().empty());
@@ -242,6 +239,97 @@ TEST(Mesher, MeshIsTheDualOfTheTrueDiagramOfItsSites) {
     EXPECT_EQ(mesher.domain_side(d.backend().interior_point(e->curve())), CGAL::ON_UNBOUNDED_SIDE);
   for (auto v : w.unwedged_vertices) EXPECT_EQ(mesher.domain_side(v->point()), CGAL::ON_UNBOUNDED_SIDE);
 }
+
+TEST(Mesher, MeshIsTheDualOfTheTrueDiagramOfItsSites) {
+  const Field field{[](double x, double) { return std::array<double, 3>{{1 + 3 * x, 0.5 * x, 1}}; }};
+  Mesher mesher(unit_square(), Traits(field), Criteria(20, 0.35));
+  mesher.refine_mesh();
+  expect_dual_of_the_true_diagram(mesher, mesher.mesh());
+}
+
+// Seeds placed front by front: inside Omega, no two nearer than `spacing` times the edge length
+// the front aims at, the segments cut into equal pieces of at most that length, and Omega
+// covered (every point of a grid within that length of a point), which a front that stops
+// after its first row fails.
+TEST(FrontalSeeds, SpacedInsideOmegaAlongEvenSegmentPieces) {
+  namespace I = CGAL::Anisotropic_Voronoi_2::internal;
+  const I::Sym M{{4, 1, 25}}; // sizes about 0.5 and 0.2, tilted
+  const std::vector<I::Xy> vertices{{{0, 0}}, {{1, 0}}, {{1, 1}}, {{0, 1}}};
+  const std::vector<std::array<std::size_t, 2>> segments{{{0, 1}}, {{1, 2}}, {{2, 3}}, {{3, 0}}};
+  const double R = 0.05, ratio = 0.9, spacing = 0.8, length = std::sqrt(3.0) * ratio * R;
+  const I::Frontal_seeds seeds = I::frontal_seeds(
+      vertices, segments, R, ratio, spacing, std::size_t(-1), [&](double, double) { return M; },
+      [](double x, double y) { return x > 0 && x < 1 && y > 0 && y < 1; });
+  auto distance = [&](const I::Xy& a, const I::Xy& b) {
+    return std::sqrt(I::squared_length(M, b[0] - a[0], b[1] - a[1]));
+  };
+  std::vector<I::Xy> all(vertices);
+  ASSERT_EQ(seeds.on_segments.size(), 4u);
+  for (std::size_t s = 0; s < 4; ++s) {
+    const I::Xy &a = vertices[segments[s][0]], &b = vertices[segments[s][1]];
+    const std::vector<double>& t = seeds.on_segments[s];
+    const double n = static_cast<double>(t.size() + 1), ab = distance(a, b);
+    EXPECT_GE(n, std::ceil(ab / length - 1e-9));
+    for (std::size_t k = 0; k <= t.size(); ++k) {
+      const double t0 = k ? t[k - 1] : 0, t1 = k < t.size() ? t[k] : 1;
+      EXPECT_NEAR(ab * (t1 - t0), ab / n, 1e-9 * length) << "piece " << k;
+      EXPECT_LE(ab * (t1 - t0), length * (1 + 1e-9));
+      if (k < t.size()) all.push_back({{a[0] + t[k] * (b[0] - a[0]), a[1] + t[k] * (b[1] - a[1])}});
+    }
+  }
+  for (const I::Xy& x : seeds.inside) {
+    EXPECT_TRUE(x[0] > 0 && x[0] < 1 && x[1] > 0 && x[1] < 1);
+    all.push_back(x);
+  }
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = i + 1; j < all.size(); ++j)
+      ASSERT_GE(distance(all[i], all[j]), spacing * length * (1 - 1e-9)) << i << " and " << j;
+  double gap = 0;
+  for (int i = 0; i <= 100; ++i)
+    for (int j = 0; j <= 100; ++j) {
+      double nearest = HUGE_VAL;
+      for (const I::Xy& p : all) nearest = (std::min)(nearest, distance(p, {{i / 100.0, j / 100.0}}));
+      gap = (std::max)(gap, nearest);
+    }
+  EXPECT_LT(gap, 1.2 * length);
+  // About the vertices of a lattice of equilateral triangles of side `length` in M.
+  const double lattice = std::sqrt(M[0] * M[2] - M[1] * M[1]) / (std::sqrt(3.0) / 2 * length * length);
+  EXPECT_GT(all.size(), 0.8 * lattice);
+  EXPECT_LT(all.size(), 1.6 * lattice);
+}
+
+// Seeded, the mesh keeps every bound and its duality with fewer triangles than refinement
+// from the input vertices alone; seeding stops at the budget, and needs a size bound.
+TEST(Mesher, FrontalSeedsKeepTheBoundsWithFewerTriangles) {
+  const Field field{[](double, double y) {
+    const double hy = 0.1 + 0.3 * std::abs(y - 0.5);
+    return std::array<double, 3>{{1 / 0.09, 0, 1 / (hy * hy)}};
+  }};
+  const double R = 0.58;
+  Mesher plain(unit_square(), Traits(field), Criteria(20, R));
+  plain.refine_mesh();
+  Mesher seeded(unit_square(), Traits(field), Criteria(20, R));
+  const std::size_t n = seeded.seed_frontally();
+  EXPECT_EQ(n, seeded.report().seeds);
+  EXPECT_GT(n, 20u);
+  seeded.refine_mesh();
+  EXPECT_FALSE(seeded.report().budget_exhausted);
+  const Mesh m = seeded.mesh();
+  expect_valid_triangulation(m, unit_square(), FT(1));
+  expect_quality(m, seeded, field, 20, R);
+  expect_dual_of_the_true_diagram(seeded, m);
+  EXPECT_LT(m.triangles.size(), 0.85 * plain.mesh().triangles.size())
+      << m.triangles.size() << " triangles seeded, " << plain.mesh().triangles.size() << " not";
+
+  Mesher budget(unit_square(), Traits(field), Criteria(20, R), 12);
+  EXPECT_EQ(budget.seed_frontally(), 8u);
+  budget.refine_mesh();
+  EXPECT_TRUE(budget.report().budget_exhausted);
+  EXPECT_EQ(budget.report().sites, 12u);
+  Mesher no_size(unit_square(), Traits(field), Criteria(20, 0));
+  EXPECT_EQ(no_size.seed_frontally(), 0u);
+}
+
 
 TEST(Mesher, FreeFunctionGivesTheMesherSMesh) {
   const Field field = constant(1, 0, 1);

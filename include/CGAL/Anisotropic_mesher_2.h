@@ -8,12 +8,14 @@
 #include <CGAL/Anisotropic_refinement_traits_2.h>
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/Anisotropic_Voronoi_2/Domain_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Indexed_mesh_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
 #include <CGAL/Anisotropic_Voronoi_2/validate_pslg.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/encroachment_bound.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/frontal_seeds.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/sample_arc.h>
 
 #include <algorithm>
@@ -99,6 +101,7 @@ public:
   /// How refinement went.
   struct Report {
     std::size_t input_vertices = 0, sites = 0;
+    std::size_t seeds = 0;                 ///< placed by seed_frontally(), on segments or inside
     std::size_t segment_splits = 0, violators_inserted = 0, vetoed = 0;
     std::size_t arc_violators = 0;         ///< of those inserted, wedge violators on arcs
     std::size_t splits_moved = 0;          ///< split off the midpoint to lie in the encroaching cell
@@ -157,6 +160,57 @@ public:
   const Report& report() const { return report_; }
   /// M at each site (the diagram uses Traits::diagram_metric of it).
   const std::vector<Metric_2>& size_metrics() const { return size_metric_; }
+
+  /*!
+   * Optional, before the first refinement step, when the criteria bound the size: places sites
+   * front by front from the boundary of Omega (internal::frontal_seeds, in floating point) for
+   * near-equilateral triangles of circumradius `radius_ratio` R in M, R the size bound: first
+   * on the segments, at equal metric lengths of at most sqrt(3) `radius_ratio` R, then inside
+   * Omega, each at the apex of such a triangle on an edge of the front, and only where no site
+   * is nearer than `spacing` times that length. Refinement then treats what the seeds leave
+   * (where fronts meet, where M turns within an element) exactly as it treats its own sites;
+   * the bounds and their guarantee are the same, with fewer triangles (the radii of
+   * circumcentre insertion alone are 0.5 to 1.0 R). Returns the number of sites placed; stops
+   * at `max_sites`.
+   */
+  std::size_t seed_frontally(double radius_ratio = 0.9, double spacing = 0.8) {
+    CGAL_precondition(report_.sites == report_.input_vertices);
+    if (!criteria_.has_size_bound()) return 0;
+    typedef Anisotropic_Voronoi_2::internal::Xy Xy;
+    std::vector<Xy> vertices;
+    for (const Point_2& p : X_.vertices) vertices.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+    auto metric = [this](double x, double y) {
+      const Metric_2 M = traits_.size_metric(Point_2(x, y));
+      return Anisotropic_Voronoi_2::internal::Sym{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()),
+                                                   CGAL::to_double(M.m22())}};
+    };
+    auto inside = [this](double x, double y) { return domain_.side(Point_2(x, y)) == ON_BOUNDED_SIDE; };
+    const std::size_t budget = max_sites_ ? max_sites_ - (std::min)(max_sites_, report_.sites)
+                                          : std::size_t(-1);
+    const auto seeds = Anisotropic_Voronoi_2::internal::frontal_seeds(
+        vertices, X_.segments, criteria_.size_bound(), radius_ratio, spacing, budget,
+        metric, inside);
+    const std::size_t before = report_.sites;
+    for (std::size_t s = 0; s < seeds.on_segments.size(); ++s) {
+      std::size_t i = s; // the subsegment that is left of segment s
+      for (double t : seeds.on_segments[s]) {
+        split_at(i, FT(t));
+        i = subs_.size() - 1;
+      }
+    }
+    // In the front's order each new site would take a cell reaching across the empty rest of
+    // Omega: spatial_sort's rounds fill it coarse to fine instead, each round along a curve.
+    std::vector<Simple_cartesian<double>::Point_2> order;
+    for (const Xy& x : seeds.inside) order.emplace_back(x[0], x[1]);
+    CGAL::spatial_sort(order.begin(), order.end());
+    for (const auto& x : order) {
+      const Point_2 p(x.x(), x.y());
+      if (on_a_segment(p)) continue; // it would be encroached upon for ever
+      insert_site(prepare(p), 0, boost::none, {});
+    }
+    report_.seeds = report_.sites - before;
+    return report_.seeds;
+  }
 
   /// Refines until no violator is left or the budget is used up.
   template <class Visitor = Anisotropic_Voronoi_2::Null_mesher_visitor>
@@ -322,11 +376,18 @@ private:
         encroaching, sites[s.a], sites[s.b], A, B, s.ta, s.tb, t);
     if (!in_cell) ++report_.splits_outside_cells;
     else if (*in_cell != t) ++report_.splits_moved, t = *in_cell;
+    split_at(i, t);
+    ++report_.segment_splits;
+  }
+
+  // Splits subsegment i at the point of parameter t along its segment (ta < t < tb).
+  void split_at(std::size_t i, const FT& t) {
+    const Subsegment s = subs_[i];
+    const Point_2 &A = X_.vertices[X_.segments[s.segment][0]], &B = X_.vertices[X_.segments[s.segment][1]];
     const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
     const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
     subs_[i].alive = false;
     const std::size_t iz = insert_site(prepare(z), marker, boost::none, {s.a, s.b});
-    ++report_.segment_splits;
     for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
       subs_.push_back(half);
       if (encroached(half)) encroached_.push_back(subs_.size() - 1);
@@ -510,6 +571,14 @@ private:
       if (M.inner_product(u, w) > 0 && M.determinant() * cross * cross <
                                            criteria_.squared_sine_bound() * M.squared_length(u) * M.squared_length(w))
         return true;
+    }
+    return false;
+  }
+
+  bool on_a_segment(const Point_2& p) const {
+    for (const auto& s : X_.segments) {
+      const Point_2 &a = X_.vertices[s[0]], &b = X_.vertices[s[1]];
+      if (CGAL::collinear(a, b, p) && CGAL::collinear_are_ordered_along_line(a, p, b)) return true;
     }
     return false;
   }
