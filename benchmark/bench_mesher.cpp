@@ -147,8 +147,9 @@ void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_
   AV::Bisector_conic_filter::reset_failures();
   const Clock::time_point t0 = Clock::now();
   Mesher mesher(X, Traits(field), criteria, max_sites);
-  if (seeds) mesher.seed_frontally();
-  mesher.refine_mesh(Progress{arg});
+  const Progress progress{arg};
+  if (seeds) mesher.seed_frontally(progress);
+  mesher.refine_mesh(progress);
   const AV::Indexed_mesh_2<K> m = mesher.mesh();
   const double seconds = since(t0);
   Quality q;

@@ -133,7 +133,7 @@ struct Progress {
   void after_step(const Mesher& m) {
     if (!on || Clock::now() - last < std::chrono::seconds(2)) return;
     last = Clock::now();
-    std::cerr << "avmesh: " << m.report().sites << " sites ("
+    std::cerr << "avmesh: " << m.report().sites << " sites (" << m.report().seeds << " seeds, "
               << m.report().segment_splits << " segment splits), "
               << std::chrono::duration<double>(last - start).count() << " s\n";
   }
@@ -177,8 +177,9 @@ int run(const Options& o) {
                 << " degrees in the metric at vertex " << w.vertex + first << " "
                 << point_text(X.vertices[w.vertex]) << ", below the " << r.input_angle_bound_degrees
                 << " degrees Theorem 11 needs; small angles there are left as the input forces\n";
-    if (o.seeds) mesher_ptr->seed_frontally();
-    mesher_ptr->refine_mesh(Progress{!o.quiet});
+    const Progress progress{!o.quiet};
+    if (o.seeds) mesher_ptr->seed_frontally(progress);
+    mesher_ptr->refine_mesh(progress);
   } catch (const AV::Invalid_metric_error& e) {
     throw AV::Error(o.input + ": " + e.what());
   }

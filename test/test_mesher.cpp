@@ -298,6 +298,33 @@ TEST(FrontalSeeds, SpacedInsideOmegaAlongEvenSegmentPieces) {
   EXPECT_LT(all.size(), 1.6 * lattice);
 }
 
+// The intersection of two metrics measures every vector at least as long as both do, and
+// somewhere exactly as long as the longer of the two.
+TEST(FrontalSeeds, IntersectionOfMetricsIsTheSmallestCommonBound) {
+  namespace I = CGAL::Anisotropic_Voronoi_2::internal;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(0, M_PI), size(0.01, 1);
+  auto random_metric = [&] {
+    const double t = angle(rng), a = 1 / std::pow(size(rng), 2), b = 1 / std::pow(size(rng), 2);
+    const double c = std::cos(t), s = std::sin(t);
+    return I::Sym{{a * c * c + b * s * s, (a - b) * c * s, a * s * s + b * c * c}};
+  };
+  for (int k = 0; k < 200; ++k) {
+    const I::Sym A = random_metric(), B = k % 10 ? random_metric() : I::Sym{{2 * A[0], 2 * A[1], 2 * A[2]}};
+    const I::Sym M = I::intersection(A, B);
+    ASSERT_TRUE(I::is_metric(M));
+    double tightest = HUGE_VAL;
+    for (int i = 0; i < 3600; ++i) {
+      const double x = std::cos(i * M_PI / 3600), y = std::sin(i * M_PI / 3600);
+      const double m = I::squared_length(M, x, y),
+                   larger = (std::max)(I::squared_length(A, x, y), I::squared_length(B, x, y));
+      ASSERT_GE(m, larger * (1 - 1e-9)) << k << ": direction " << i;
+      tightest = (std::min)(tightest, m / larger);
+    }
+    EXPECT_LT(tightest, 1 + 1e-4) << k; // touches the larger of the two somewhere (A + B does not)
+  }
+}
+
 // Seeded, the mesh keeps every bound and its duality with fewer triangles than refinement
 // from the input vertices alone; seeding stops at the budget, and needs a size bound.
 TEST(Mesher, FrontalSeedsKeepTheBoundsWithFewerTriangles) {

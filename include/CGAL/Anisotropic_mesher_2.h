@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -171,18 +172,24 @@ public:
    * (where fronts meet, where M turns within an element) exactly as it treats its own sites;
    * the bounds and their guarantee are the same, with fewer triangles (the radii of
    * circumcentre insertion alone are 0.5 to 1.0 R). Returns the number of sites placed; stops
-   * at `max_sites`.
+   * at `max_sites`. `visitor` is called after each insertion, as by refine_mesh().
    */
-  std::size_t seed_frontally(double radius_ratio = 0.9, double spacing = 0.8) {
+  template <class Visitor = Anisotropic_Voronoi_2::Null_mesher_visitor>
+  std::size_t seed_frontally(Visitor visitor = Visitor(), double radius_ratio = 0.9, double spacing = 0.8) {
     CGAL_precondition(report_.sites == report_.input_vertices);
     if (!criteria_.has_size_bound()) return 0;
     typedef Anisotropic_Voronoi_2::internal::Xy Xy;
     std::vector<Xy> vertices;
     for (const Point_2& p : X_.vertices) vertices.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
     auto metric = [this](double x, double y) {
-      const Metric_2 M = traits_.size_metric(Point_2(x, y));
-      return Anisotropic_Voronoi_2::internal::Sym{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()),
-                                                   CGAL::to_double(M.m22())}};
+      try {
+        const Metric_2 M = traits_.size_metric(Point_2(x, y));
+        return Anisotropic_Voronoi_2::internal::Sym{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()),
+                                                     CGAL::to_double(M.m22())}};
+      } catch (const Anisotropic_Voronoi_2::Invalid_metric_error&) { // no seed there
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        return Anisotropic_Voronoi_2::internal::Sym{{nan, nan, nan}};
+      }
     };
     auto inside = [this](double x, double y) { return domain_.side(Point_2(x, y)) == ON_BOUNDED_SIDE; };
     const std::size_t budget = max_sites_ ? max_sites_ - (std::min)(max_sites_, report_.sites)
@@ -195,6 +202,7 @@ public:
       std::size_t i = s; // the subsegment that is left of segment s
       for (double t : seeds.on_segments[s]) {
         split_at(i, FT(t));
+        visitor.after_step(*this);
         i = subs_.size() - 1;
       }
     }
@@ -207,6 +215,7 @@ public:
       const Point_2 p(x.x(), x.y());
       if (on_a_segment(p)) continue; // it would be encroached upon for ever
       insert_site(prepare(p), 0, boost::none, {});
+      visitor.after_step(*this);
     }
     report_.seeds = report_.sites - before;
     return report_.seeds;

@@ -88,6 +88,40 @@ private:
   std::unordered_map<long long, std::vector<std::size_t>> cells_;
 };
 
+// A positive definite metric (a field answers NaN where it has none).
+inline bool is_metric(const Sym& M) {
+  return std::isfinite(M[0]) && std::isfinite(M[1]) && std::isfinite(M[2]) && M[0] > 0 &&
+         M[0] * M[2] - M[1] * M[1] > 0;
+}
+
+// The intersection of two metrics: the largest whose unit ball lies in both of theirs, by
+// simultaneous reduction (in the basis where both are diagonal, the larger entry of each).
+inline Sym intersection(const Sym& A, const Sym& B) {
+  const double da = A[0] * A[2] - A[1] * A[1], db = B[0] * B[2] - B[1] * B[1];
+  const double t = A[0] * B[2] + A[2] * B[0] - 2 * A[1] * B[1];
+  const double disc = std::sqrt((std::max)(0.0, t * t - 4 * da * db));
+  Sym r{{0, 0, 0}};
+  const Sym& larger = A[0] + A[2] >= B[0] + B[2] ? A : B;
+  if (disc <= 1e-8 * t) return larger; // (nearly) proportional
+  double v[2][2];
+  for (int i = 0; i < 2; ++i) {
+    const double l = (t + (i ? -disc : disc)) / (2 * da); // det(B - l A) = 0
+    const double c0 = B[0] - l * A[0], c1 = B[1] - l * A[1], c2 = B[2] - l * A[2];
+    if (std::abs(c0) + std::abs(c1) >= std::abs(c1) + std::abs(c2)) v[i][0] = -c1, v[i][1] = c0;
+    else v[i][0] = c2, v[i][1] = -c1;
+  }
+  // M = sum_i m_i w_i w_i^T, w the dual basis of v (columns of P^-T, P = [v0 v1]).
+  const double det = v[0][0] * v[1][1] - v[1][0] * v[0][1];
+  const double w[2][2] = {{v[1][1] / det, -v[1][0] / det}, {-v[0][1] / det, v[0][0] / det}};
+  for (int i = 0; i < 2; ++i) {
+    const double m = (std::max)(squared_length(A, v[i][0], v[i][1]), squared_length(B, v[i][0], v[i][1]));
+    r[0] += m * w[i][0] * w[i][0];
+    r[1] += m * w[i][0] * w[i][1];
+    r[2] += m * w[i][1] * w[i][1];
+  }
+  return is_metric(r) ? r : larger;
+}
+
 // The circumradius of pqx as M measures it.
 inline double circumradius(const Sym& M, const Xy& p, const Xy& q, const Xy& x) {
   const double a = std::sqrt(squared_length(M, q[0] - p[0], q[1] - p[1])),
@@ -102,12 +136,15 @@ inline double circumradius(const Sym& M, const Xy& p, const Xy& q, const Xy& x) 
  * Seeds for edges of metric length `length`. Each segment gets the points that cut it into
  * pieces of (nearly) equal metric length, at most `length` (the metric integrated by the
  * midpoint rule). Then every front edge pq, first the pieces of the segments (both ways),
- * proposes the apex x on its left of the triangle pqx that is equilateral in the metric at the
- * midpoint of pq (isosceles, with legs `length`, when pq is not of that length); x is kept when
+ * proposes the apex x on its left of the triangle pqx that is equilateral (isosceles, with legs
+ * `length`, when pq is not of that length) in the intersection of the metrics at p, at q and
+ * half-way up, lowered while one of the metrics at p, q, x and the centroid finds its
+ * circumradius above 0.98 R; x is kept when
  * it lies inside Omega and no point placed so far, input vertices included, is nearer than
  * `spacing` * `length` as x's or that point's metric measures, and then px and xq join the
- * front, which is treated first in, first out. `metric(x, y)` gives M in double; `inside(x, y)`
- * tells whether a point lies in the interior of Omega. At most `budget` points are placed.
+ * front, which is treated first in, first out. `metric(x, y)` gives M in double (NaN where
+ * the field has none: no seed is placed there); `inside(x, y)` tells whether a point lies in
+ * the interior of Omega. At most `budget` points are placed.
  */
 template <class Metric, class Inside>
 Frontal_seeds frontal_seeds(const std::vector<Xy>& vertices,
@@ -132,7 +169,7 @@ Frontal_seeds frontal_seeds(const std::vector<Xy>& vertices,
       const double t = (i + 0.5) / steps;
       at[i + 1] = at[i] + std::sqrt(squared_length(metric(a[0] + t * dx, a[1] + t * dy), dx, dy)) / steps;
     }
-    const std::size_t n = static_cast<std::size_t>(std::ceil(at[steps] / length - 1e-9));
+    const std::size_t n = std::isfinite(at[steps]) ? static_cast<std::size_t>(std::ceil(at[steps] / length - 1e-9)) : 1;
     std::vector<double> ts;
     for (std::size_t k = 1; k < n && placed < budget; ++k, ++placed) { // the parameter at k/n of the length
       const double target = at[steps] * k / n;
@@ -164,11 +201,15 @@ Frontal_seeds frontal_seeds(const std::vector<Xy>& vertices,
     front.pop_front();
     const Xy &p = P[e.first], &q = P[e.second];
     const double mx = (p[0] + q[0]) / 2, my = (p[1] + q[1]) / 2, ex = q[0] - p[0], ey = q[1] - p[1];
-    // The apex by the metric at the midpoint of pq, then (twice) by the metric half-way up.
+    // The apex by the metrics at p, q and the midpoint of pq, then (twice) half-way up.
     Xy x{mx, my};
     double nx = 0, ny = 0, h = 0; // the metric's unit normal to pq on its left, the height
-    for (int k = 0; k < 3; ++k) {
-      const Sym M = metric((mx + x[0]) / 2, (my + x[1]) / 2);
+    bool valid = true;
+    for (int k = 0; k < 3 && valid; ++k) {
+      const Sym Mm = metric((mx + x[0]) / 2, (my + x[1]) / 2);
+      valid = is_metric(Mm);
+      if (!valid) break;
+      const Sym M = intersection(intersection(Mm, Ms[e.first]), Ms[e.second]);
       const double det = M[0] * M[2] - M[1] * M[1];
       // M^-1 J (q - p), J the quarter turn, is normal to pq in M.
       const double jx = -ey, jy = ex;
@@ -177,21 +218,22 @@ Frontal_seeds frontal_seeds(const std::vector<Xy>& vertices,
       nx /= n, ny /= n;
       h = std::sqrt((std::max)(length * length - squared_length(M, ex, ey) / 4, height * height / 3));
       x = {mx + h * nx, my + h * ny};
-      if (!inside(x[0], x[1])) break;
     }
     // Lower while the triangle is too large for the metric at one of its corners or its
     // centroid, as refinement will judge it.
     Sym Mx = metric(x[0], x[1]);
-    for (double f = 0.9; f > 0.55 && inside(x[0], x[1]); f -= 0.1) {
+    for (double f = 0.9; valid && f > 0.55; f -= 0.1) {
       const Xy c{(p[0] + q[0] + x[0]) / 3, (p[1] + q[1] + x[1]) / 3};
+      const Sym Mc = metric(c[0], c[1]);
+      valid = is_metric(Mx) && is_metric(Mc);
       double r = 0;
-      for (const Sym& M : {Ms[e.first], Ms[e.second], Mx, metric(c[0], c[1])})
-        r = (std::max)(r, circumradius(M, p, q, x));
+      for (const Sym& M : {Ms[e.first], Ms[e.second], Mx, Mc}) r = (std::max)(r, circumradius(M, p, q, x));
       if (r <= bound) break;
       x = {mx + f * h * nx, my + f * h * ny};
       Mx = metric(x[0], x[1]);
     }
-    if (!inside(x[0], x[1])) continue;
+    if (!valid || !is_metric(Mx) || !std::isfinite(x[0]) || !std::isfinite(x[1]) || !inside(x[0], x[1]))
+      continue;
     const std::ptrdiff_t y = grid.nearest_within(x, Mx, spacing * length);
     if (y >= 0) { // the front closes on y, if pqy is a fair triangle
       const std::size_t k = static_cast<std::size_t>(y);
