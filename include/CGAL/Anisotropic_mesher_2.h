@@ -8,7 +8,9 @@
 #include <CGAL/Anisotropic_refinement_traits_2.h>
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Domain_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Indexed_mesh_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Pslg_2.h>
@@ -197,24 +199,52 @@ public:
     const auto seeds = Anisotropic_Voronoi_2::internal::frontal_seeds(
         vertices, X_.segments, criteria_.size_bound(), radius_ratio, spacing, budget,
         metric, inside);
-    const std::size_t before = report_.sites;
-    for (std::size_t s = 0; s < seeds.on_segments.size(); ++s) {
-      std::size_t i = s; // the subsegment that is left of segment s
+    // Inserted in spatial_sort's order, whose rounds fill Omega coarse to fine, each round along
+    // a curve: in the front's order, or along a segment, every new site would take a cell
+    // reaching across the empty rest of Omega.
+    typedef Simple_cartesian<double>::Point_2 Approximate_point;
+    const std::size_t interior = std::size_t(-1);
+    std::vector<Approximate_point> at;
+    std::vector<std::pair<std::size_t, double>> on; // segment and parameter, or `interior`
+    for (std::size_t s = 0; s < seeds.on_segments.size(); ++s)
       for (double t : seeds.on_segments[s]) {
-        split_at(i, FT(t));
-        visitor.after_step(*this);
-        i = subs_.size() - 1;
+        const Xy &a = vertices[X_.segments[s][0]], &b = vertices[X_.segments[s][1]];
+        at.emplace_back(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]));
+        on.emplace_back(s, t);
       }
+    for (const Xy& x : seeds.inside) {
+      at.emplace_back(x[0], x[1]);
+      on.emplace_back(interior, 0.0);
     }
-    // In the front's order each new site would take a cell reaching across the empty rest of
-    // Omega: spatial_sort's rounds fill it coarse to fine instead, each round along a curve.
-    std::vector<Simple_cartesian<double>::Point_2> order;
-    for (const Xy& x : seeds.inside) order.emplace_back(x[0], x[1]);
-    CGAL::spatial_sort(order.begin(), order.end());
-    for (const auto& x : order) {
-      const Point_2 p(x.x(), x.y());
-      if (on_a_segment(p)) continue; // it would be encroached upon for ever
-      insert_site(prepare(p), 0, boost::none, {});
+    std::vector<std::size_t> order(at.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    typedef Spatial_sort_traits_adapter_2<Simple_cartesian<double>,
+                                          typename Pointer_property_map<Approximate_point>::type> Sort_traits;
+    CGAL::spatial_sort(order.begin(), order.end(), Sort_traits(make_property_map(at)));
+    // Each is located from the site nearest to it so far (in doubles, by a grid of them).
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+    for (const Xy& v : vertices)
+      xmin = (std::min)(xmin, v[0]), xmax = (std::max)(xmax, v[0]), ymin = (std::min)(ymin, v[1]), ymax = (std::max)(ymax, v[1]);
+    const double cell = std::sqrt((xmax - xmin) * (ymax - ymin) / double(vertices.size() + at.size())) + 1e-300;
+    const Anisotropic_Voronoi_2::internal::Sym euclidean{{1, 0, 1}};
+    Anisotropic_Voronoi_2::internal::Seed_grid sites(cell);
+    for (const Xy& v : vertices) sites.add(v, euclidean);
+    std::vector<std::size_t> site_of(vertices.size());
+    for (std::size_t i = 0; i < site_of.size(); ++i) site_of[i] = i;
+    const std::size_t before = report_.sites;
+    for (std::size_t k : order) {
+      const Xy x{{at[k].x(), at[k].y()}};
+      if (on[k].first != interior) { // (located from the subsegment's ends)
+        split_at(subsegment_at(on[k].first, FT(on[k].second)), FT(on[k].second));
+      } else {
+        const Point_2 p(x[0], x[1]);
+        if (on_a_segment(p)) continue; // it would be encroached upon for ever
+        const std::ptrdiff_t nearest = sites.nearest_within(x, euclidean, 4 * cell);
+        insert_site(prepare(p), 0, boost::none,
+                    {nearest >= 0 ? site_of[std::size_t(nearest)] : report_.sites - 1});
+      }
+      sites.add(x, euclidean);
+      site_of.push_back(report_.sites - 1);
       visitor.after_step(*this);
     }
     report_.seeds = report_.sites - before;
@@ -582,6 +612,14 @@ private:
         return true;
     }
     return false;
+  }
+
+  // The subsegment of input segment s that has the point of parameter t in its interior.
+  std::size_t subsegment_at(std::size_t s, const FT& t) const {
+    for (std::size_t i = 0; i < subs_.size(); ++i)
+      if (subs_[i].alive && subs_[i].segment == s && subs_[i].ta < t && t < subs_[i].tb) return i;
+    CGAL_assertion(false);
+    return 0;
   }
 
   bool on_a_segment(const Point_2& p) const {
