@@ -184,12 +184,13 @@ public:
     std::vector<Xy> vertices;
     for (const Point_2& p : X_.vertices) vertices.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
     auto metric = [this](double x, double y) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      if (!std::isfinite(x) || !std::isfinite(y)) return Anisotropic_Voronoi_2::internal::Sym{{nan, nan, nan}};
       try {
         const Metric_2 M = traits_.size_metric(Point_2(x, y));
         return Anisotropic_Voronoi_2::internal::Sym{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()),
                                                      CGAL::to_double(M.m22())}};
       } catch (const Anisotropic_Voronoi_2::Invalid_metric_error&) { // no seed there
-        const double nan = std::numeric_limits<double>::quiet_NaN();
         return Anisotropic_Voronoi_2::internal::Sym{{nan, nan, nan}};
       }
     };
@@ -235,7 +236,10 @@ public:
     for (std::size_t k : order) {
       const Xy x{{at[k].x(), at[k].y()}};
       if (on[k].first != interior) { // (located from the subsegment's ends)
-        split_at(subsegment_at(on[k].first, FT(on[k].second)), FT(on[k].second));
+        const FT t(on[k].second);
+        const std::size_t i = subsegment_at(on[k].first, t);
+        if (i == subs_.size()) continue; // t rounded onto an end: no seed there
+        split_at(i, t);
       } else {
         const Point_2 p(x[0], x[1]);
         if (on_a_segment(p)) continue; // it would be encroached upon for ever
@@ -614,12 +618,12 @@ private:
     return false;
   }
 
-  // The subsegment of input segment s that has the point of parameter t in its interior.
+  // The subsegment of input segment s that has the point of parameter t in its interior (none:
+  // subs_.size()).
   std::size_t subsegment_at(std::size_t s, const FT& t) const {
     for (std::size_t i = 0; i < subs_.size(); ++i)
       if (subs_[i].alive && subs_[i].segment == s && subs_[i].ta < t && t < subs_[i].tb) return i;
-    CGAL_assertion(false);
-    return 0;
+    return subs_.size();
   }
 
   bool on_a_segment(const Point_2& p) const {

@@ -210,6 +210,8 @@ Frontal_seeds frontal_seeds(const std::vector<Xy>& vertices,
       valid = is_metric(Mm);
       if (!valid) break;
       const Sym M = intersection(intersection(Mm, Ms[e.first]), Ms[e.second]);
+      valid = is_metric(M);
+      if (!valid) break;
       const double det = M[0] * M[2] - M[1] * M[1];
       // M^-1 J (q - p), J the quarter turn, is normal to pq in M.
       const double jx = -ey, jy = ex;
