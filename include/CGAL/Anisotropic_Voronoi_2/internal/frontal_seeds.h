@@ -133,18 +133,20 @@ inline double circumradius(const Sym& M, const Xy& p, const Xy& q, const Xy& x) 
 }
 
 /*
- * Seeds for edges of metric length `length`. Each segment gets the points that cut it into
- * pieces of (nearly) equal metric length, at most `length` (the metric integrated by the
- * midpoint rule). Then every front edge pq, first the pieces of the segments (both ways),
- * proposes the apex x on its left of the triangle pqx that is equilateral (isosceles, with legs
- * `length`, when pq is not of that length) in the intersection of the metrics at p, at q and
- * half-way up, lowered while one of the metrics at p, q, x and the centroid finds its
- * circumradius above 0.98 R; x is kept when
- * it lies inside Omega and no point placed so far, input vertices included, is nearer than
- * `spacing` * `length` as x's or that point's metric measures, and then px and xq join the
- * front, which is treated first in, first out. `metric(x, y)` gives M in double (NaN where
- * the field has none: no seed is placed there); `inside(x, y)` tells whether a point lies in
- * the interior of Omega. At most `budget` points are placed.
+ * Seeds for edges of metric length `length` = sqrt(3) `ratio` R (the edge of an equilateral
+ * triangle of circumradius `ratio` R). Each segment gets the points that cut it into pieces of
+ * (nearly) equal metric length, at most `length` (the metric integrated by the midpoint rule).
+ * Then every front edge pq, first the pieces of the segments (both ways), proposes the apex x
+ * on its left of the triangle pqx that is equilateral (isosceles, with legs `length`, when pq
+ * is not of that length) in the intersection of the metrics at p, at q and half-way up,
+ * lowered while one of the metrics at p, q, x and the centroid finds its circumradius above
+ * 0.98 R. If x lies inside Omega and no point placed so far, input vertices included, is
+ * nearer than `spacing` * `length` (the mean of the lengths x's and that point's metrics
+ * give), x is kept and px, xq join the front; if the nearest such point y makes a fair
+ * triangle pqy, py and yq join it instead. The front is treated first in, first out, each
+ * directed edge once. `metric(x, y)` gives M in double (NaN where the field has none: no seed
+ * is placed there); `inside(x, y)` tells whether a point lies in the interior of Omega. At
+ * most `budget` points are placed.
  */
 template <class Metric, class Inside>
 Frontal_seeds frontal_seeds(const std::vector<Xy>& vertices,
