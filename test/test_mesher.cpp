@@ -310,7 +310,13 @@ TEST(FrontalSeeds, IntersectionOfMetricsIsTheSmallestCommonBound) {
     return I::Sym{{a * c * c + b * s * s, (a - b) * c * s, a * s * s + b * c * c}};
   };
   for (int k = 0; k < 200; ++k) {
-    const I::Sym A = random_metric(), B = k % 10 ? random_metric() : I::Sym{{2 * A[0], 2 * A[1], 2 * A[2]}};
+    // Every tenth pair proportional, every tenth nearly equal (a field sampled at two points
+    // a rounding apart): the reduction's eigenvectors are ill-determined there.
+    const I::Sym A = random_metric();
+    const double e = 1 + 1e-12 * (k % 7 + 1);
+    const I::Sym B = k % 10 == 0 ? I::Sym{{2 * A[0], 2 * A[1], 2 * A[2]}}
+                     : k % 10 == 5 ? I::Sym{{A[0] * e, A[1], A[2] / e}}
+                                   : random_metric();
     const I::Sym M = I::intersection(A, B);
     ASSERT_TRUE(I::is_metric(M));
     double tightest = HUGE_VAL;
@@ -319,6 +325,8 @@ TEST(FrontalSeeds, IntersectionOfMetricsIsTheSmallestCommonBound) {
       const double m = I::squared_length(M, x, y),
                    larger = (std::max)(I::squared_length(A, x, y), I::squared_length(B, x, y));
       ASSERT_GE(m, larger * (1 - 1e-9)) << k << ": direction " << i;
+      // In the basis that makes both diagonal M takes the larger entries, so M <= A + B.
+      ASSERT_LE(m, (I::squared_length(A, x, y) + I::squared_length(B, x, y)) * (1 + 1e-9)) << k << ": direction " << i;
       tightest = (std::min)(tightest, m / larger);
     }
     EXPECT_LT(tightest, 1 + 1e-4) << k; // touches the larger of the two somewhere (A + B does not)

@@ -95,31 +95,24 @@ inline bool is_metric(const Sym& M) {
 }
 
 // The intersection of two metrics: the largest whose unit ball lies in both of theirs, by
-// simultaneous reduction (in the basis where both are diagonal, the larger entry of each).
+// simultaneous reduction: with A = L L^T (Cholesky), C = L^-1 B L^-T = U diag(mu) U^T, the
+// intersection is L U diag(max(1, mu)) U^T L^T. A symmetric eigenproblem stays accurate when A
+// and B are (nearly) proportional, where the eigenvectors of B - l A are not determined.
 inline Sym intersection(const Sym& A, const Sym& B) {
-  const double da = A[0] * A[2] - A[1] * A[1], db = B[0] * B[2] - B[1] * B[1];
-  const double t = A[0] * B[2] + A[2] * B[0] - 2 * A[1] * B[1];
-  const double disc = std::sqrt((std::max)(0.0, t * t - 4 * da * db));
-  Sym r{{0, 0, 0}};
-  const Sym& larger = A[0] + A[2] >= B[0] + B[2] ? A : B;
-  if (disc <= 1e-8 * t) return larger; // (nearly) proportional
-  double v[2][2];
-  for (int i = 0; i < 2; ++i) {
-    const double l = (t + (i ? -disc : disc)) / (2 * da); // det(B - l A) = 0
-    const double c0 = B[0] - l * A[0], c1 = B[1] - l * A[1], c2 = B[2] - l * A[2];
-    if (std::abs(c0) + std::abs(c1) >= std::abs(c1) + std::abs(c2)) v[i][0] = -c1, v[i][1] = c0;
-    else v[i][0] = c2, v[i][1] = -c1;
-  }
-  // M = sum_i m_i w_i w_i^T, w the dual basis of v (columns of P^-T, P = [v0 v1]).
-  const double det = v[0][0] * v[1][1] - v[1][0] * v[0][1];
-  const double w[2][2] = {{v[1][1] / det, -v[1][0] / det}, {-v[0][1] / det, v[0][0] / det}};
-  for (int i = 0; i < 2; ++i) {
-    const double m = (std::max)(squared_length(A, v[i][0], v[i][1]), squared_length(B, v[i][0], v[i][1]));
-    r[0] += m * w[i][0] * w[i][0];
-    r[1] += m * w[i][0] * w[i][1];
-    r[2] += m * w[i][1] * w[i][1];
-  }
-  return is_metric(r) ? r : larger;
+  const double l11 = std::sqrt(A[0]), l21 = A[1] / l11, l22 = std::sqrt(A[2] - l21 * l21);
+  // C = L^-1 B L^-T, with L^-1 = [[1/l11, 0], [-l21/(l11 l22), 1/l22]]
+  const double i11 = 1 / l11, i21 = -l21 / (l11 * l22), i22 = 1 / l22;
+  const double c11 = i11 * i11 * B[0], c12 = i11 * (i21 * B[0] + i22 * B[1]),
+               c22 = i21 * i21 * B[0] + 2 * i21 * i22 * B[1] + i22 * i22 * B[2];
+  const double phi = 0.5 * std::atan2(2 * c12, c11 - c22), co = std::cos(phi), si = std::sin(phi);
+  const double mean = (c11 + c22) / 2, radius = std::hypot((c11 - c22) / 2, c12);
+  const double mu[2] = {(std::max)(1.0, mean + radius), (std::max)(1.0, mean - radius)};
+  // K = L U, U's columns (co, si) and (-si, co); the result is K diag(mu) K^T.
+  const double k[2][2] = {{l11 * co, -l11 * si}, {l21 * co + l22 * si, -l21 * si + l22 * co}};
+  const Sym r{{mu[0] * k[0][0] * k[0][0] + mu[1] * k[0][1] * k[0][1],
+               mu[0] * k[0][0] * k[1][0] + mu[1] * k[0][1] * k[1][1],
+               mu[0] * k[1][0] * k[1][0] + mu[1] * k[1][1] * k[1][1]}};
+  return is_metric(r) ? r : A[0] + A[2] >= B[0] + B[2] ? A : B;
 }
 
 // The circumradius of pqx as M measures it.
