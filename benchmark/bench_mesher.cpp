@@ -1,6 +1,6 @@
 // Timed driver: the anisotropic mesher on bundled domains and metrics, and CGAL's
 // Delaunay_mesher_2 on the same domains for the isotropic case.
-//   bench_mesher [--data DIR] [--max-sites N] [--no-seeds|--seeds] [--header] CASE...
+//   bench_mesher [--data DIR] [--max-sites N] [--no-seeds|--seeds] [--look-ahead K] [--header] CASE...
 //   bench_mesher [--data DIR] [--header] --mesh2 R DOMAIN...
 // A CASE is DOMAIN:METRIC[:MAX_RADIUS[:MIN_ANGLE]]: DIR/DOMAIN.poly (default DIR data/poly),
 // a make_metric_field() spec (it may contain ':' itself; the trailing plain numbers are the
@@ -11,7 +11,8 @@
 // mesher's sample_metrics), the same at the centroids only, the largest circumradius in the
 // metric over the bound, and whether refinement completed. --header prints the table's header.
 // Options apply to the cases after them (--max-sites 0: no budget; with a radius bound the
-// mesher seeds Omega frontally first, as avmesh does, unless --no-seeds). CGAL's modular gcd may also
+// mesher seeds Omega frontally first, as avmesh does, unless --no-seeds; --look-ahead is the
+// traits' look_ahead, 0.8 by default, as in avmesh). CGAL's modular gcd may also
 // print "UNLUCKY PRIME !!" on stdout; run_mesher.sh keeps the rows only.
 //
 // --mesh2 R: Delaunay_mesher_2 (Epick, criteria B = 0.125, i.e. 20.7 degrees) with the edge bound
@@ -139,14 +140,14 @@ struct Progress {
   }
 };
 
-void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_sites, bool seeds) {
+void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_sites, bool seeds, double look_ahead) {
   const Case c = parse_case(arg);
   const AV::Pslg_2<K> X = read_domain(dir, c.domain);
   const Field field = AV::make_metric_field<K>(c.metric);
   const Criteria criteria(c.min_angle, c.max_radius);
   AV::Bisector_conic_filter::reset_failures();
   const Clock::time_point t0 = Clock::now();
-  Mesher mesher(X, Traits(field), criteria, max_sites);
+  Mesher mesher(X, Traits(field, true, look_ahead), criteria, max_sites);
   const Progress progress{arg};
   if (seeds) mesher.seed_frontally(progress);
   mesher.refine_mesh(progress);
@@ -161,7 +162,8 @@ void run_mesher(const std::string& dir, const std::string& arg, std::size_t max_
                                             : "yes";
   if (!r.forced_triangles.empty())
     complete += ", " + std::to_string(r.forced_triangles.size()) + " forced by input";
-  print_row("Anisotropic_mesher_2 " + fixed(c.min_angle, 1) + "°" + (r.seeds ? ", seeded" : ""), c.domain, c.metric,
+  print_row("Anisotropic_mesher_2 " + fixed(c.min_angle, 1) + "°" + (r.seeds ? ", seeded" : "") +
+                (look_ahead != 0.8 ? ", look-ahead " + fixed(look_ahead, 2) : ""), c.domain, c.metric,
             c.max_radius, r.sites, m.triangles.size(), seconds, q, complete);
   std::cerr << arg << ": " << AV::Bisector_conic_filter::failures()
             << " filter failures in the bisector conic traits" << std::endl;
@@ -198,6 +200,7 @@ int main(int argc, char** argv) {
   std::size_t max_sites = 0;
   double mesh2 = 0;
   bool seeds = true;
+  double look_ahead = 0.8;
   try {
     for (int i = 1; i < argc; ++i) {
       if (!std::strcmp(argv[i], "--data") && i + 1 < argc) dir = argv[++i];
@@ -205,6 +208,7 @@ int main(int argc, char** argv) {
       else if (!std::strcmp(argv[i], "--mesh2") && i + 1 < argc) mesh2 = std::atof(argv[++i]);
       else if (!std::strcmp(argv[i], "--no-seeds")) seeds = false;
       else if (!std::strcmp(argv[i], "--seeds")) seeds = true;
+      else if (!std::strcmp(argv[i], "--look-ahead") && i + 1 < argc) look_ahead = std::atof(argv[++i]);
       else if (!std::strcmp(argv[i], "--header"))
         std::cout << "| mesher | domain | metric | max radius R | sites | triangles | seconds | "
                      "min angle (°), vertices + centroid | min angle (°), centroid | max radius / R | complete |\n"
@@ -214,7 +218,7 @@ int main(int argc, char** argv) {
         std::cerr << "bench_mesher: unknown option " << argv[i] << "\n";
         return 2;
       } else if (mesh2 > 0) run_mesh2(dir, argv[i], mesh2);
-      else run_mesher(dir, argv[i], max_sites, seeds);
+      else run_mesher(dir, argv[i], max_sites, seeds, look_ahead);
     }
   } catch (const AV::Error& e) {
     std::cerr << "bench_mesher: " << e.what() << "\n";

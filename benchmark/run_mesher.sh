@@ -67,11 +67,13 @@ versions=$(dpkg-query -W -f '${Package} ${Version}, ' freefem++ gmsh libcgal-dev
 echo "## $(date -u '+%Y-%m-%d %H:%M UTC') on $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg); ${versions%, }"
 echo
 # anisotropic DOMAIN METRIC [OPTION...]: the mesher at R = 0.58 (unit edges in the metric, the
-# peers' target), seeded (avmesh's default) and not, then the peers on the same domain and metric.
+# peers' target), as avmesh does by default (seeded, look-ahead 0.8), without the look-ahead and
+# without seeds, then the peers on the same domain and metric.
 anisotropic() {
   domain=$1 metric=$2
   shift 2
   rows "$B" "$@" "$domain:$metric:0.58"
+  rows "$B" "$@" --look-ahead 0 "$domain:$metric:0.58"
   rows "$B" "$@" --no-seeds "$domain:$metric:0.58"
   peer "FreeFem++ adaptmesh ×5" "$domain" "$metric" freefem.msh FreeFem++ -nw -v 0 "${metric}_$domain.edp"
   # Like for like: FreeFem++ aims at unit edges and exceeds R; with the metric scaled by

@@ -12,6 +12,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/metric_presets.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <cstdio>
 #include <iostream>
@@ -32,7 +33,7 @@ const char* const usage =
     "usage: avmesh INPUT.poly [--metric SPEC] [--min-angle DEG] [--max-radius R]\n"
     "              [--max-sites N] [--output BASENAME] [--format node,vtu,msh,svg]\n"
     "              [--svg-diagram] [--convex-hull] [--no-normalize] [--no-seeds]\n"
-    "              [--backend bisector|algebraic]\n"
+    "              [--look-ahead K] [--backend bisector|algebraic]\n"
     "              [--quiet|--verbose]\n"
     "--min-angle: no angle below DEG degrees as measured by M at the vertices and centroid of\n"
     "             each triangle (default 20, at most 20.7); --max-radius: circumradius in M at\n"
@@ -43,6 +44,9 @@ const char* const usage =
     "             diagram by M itself instead of (det M)^(-1/2) M (Section 9's variant).\n"
     "--no-seeds:  with --max-radius, do not place sites front by front from the boundary\n"
     "             before refinement (then every site is a split point or a Voronoi vertex).\n"
+    "--look-ahead: with --max-radius, each site measures in the diagram with the intersection\n"
+    "             of M at it and K R unit lengths both ways along M's long axis (default 0.8;\n"
+    "             0: M alone, as in Section 9), for fewer triangles where M turns.\n"
     "--backend: the arrangement traits of the diagram: this package's filtered conic traits\n"
     "             (default) or CGAL's algebraic segment traits (slower; see the manual).\n"
     "--metric SPEC (default identity):\n";
@@ -53,7 +57,7 @@ struct Usage_error : std::runtime_error {
 
 struct Options {
   std::string input, metric = "identity", output, formats = "node,svg", backend = "bisector";
-  double min_angle = 20, max_radius = 0;
+  double min_angle = 20, max_radius = 0, look_ahead = 0.8;
   std::size_t max_sites = 0;
   bool convex_hull = false, normalize = true, seeds = true, svg_diagram = false, quiet = false, verbose = false,
        help = false;
@@ -83,6 +87,10 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--metric") o.metric = value(i);
     else if (a == "--min-angle") o.min_angle = number(a, value(i));
     else if (a == "--max-radius") o.max_radius = number(a, value(i));
+    else if (a == "--look-ahead") {
+      o.look_ahead = number(a, value(i));
+      if (!(o.look_ahead >= 0) || !std::isfinite(o.look_ahead)) throw Usage_error("--look-ahead: needs a number >= 0");
+    }
     else if (a == "--max-sites") {
       const double n = number(a, value(i));
       if (!(n >= 1) || n != static_cast<double>(static_cast<std::size_t>(n)))
@@ -170,7 +178,7 @@ int run(const Options& o) {
   }();
   std::unique_ptr<Mesher> mesher_ptr;
   try { // a metric that is not positive definite somewhere: name the input with the point
-    mesher_ptr = std::make_unique<Mesher>(X, Traits(field, o.normalize), criteria, o.max_sites);
+    mesher_ptr = std::make_unique<Mesher>(X, Traits(field, o.normalize, o.look_ahead), criteria, o.max_sites);
     const typename Mesher::Report& r = mesher_ptr->report();
     for (const auto& w : r.input_angle_warnings)
       std::cerr << "avmesh: warning: " << o.input << ": input angle of " << w.degrees

@@ -211,23 +211,34 @@ TEST(Mesher, SmoothFieldOnASquareWithAHole) {
   }
 }
 
-// The mesh of the unit square is the dual of the envelope (true) diagram of its sites, built
-// from scratch, and every Voronoi arc and vertex in Omega is wedged.
+// The mesh is the dual of the envelope (true) diagram of its sites, built
+// from scratch, restricted to Omega (Theorem 7): no orphan of it reaches into Omega (orphans
+// outside are allowed), and the triangles are the duals of its Voronoi vertices in the closure
+// of Omega whose centroids lie in Omega (the rule of mesh()). Every Voronoi arc and vertex in
+// Omega is wedged.
 void expect_dual_of_the_true_diagram(const Mesher& mesher, const Mesh& m) {
   const std::vector<CGAL::Anisotropic_site_2<K>>& sites = mesher.diagram().sites();
   const CGAL::Anisotropic_voronoi_diagram_2<K> truth(sites.begin(), sites.end(), mesher.diagram().box());
-  EXPECT_TRUE(truth.orphans().empty());
+  for (auto f : truth.orphans()) {
+    auto h = f->outer_ccb(), first = h;
+    do {
+      EXPECT_EQ(mesher.domain_side(h->source()->point()), CGAL::ON_UNBOUNDED_SIDE) << "orphan of " << truth.owner(f);
+      EXPECT_EQ(mesher.domain_side(truth.backend().interior_point(h->curve())), CGAL::ON_UNBOUNDED_SIDE)
+          << "orphan of " << truth.owner(f);
+    } while (++h != first);
+  }
   std::set<std::array<std::size_t, 3>> expected, got;
   auto canonical = [](std::array<std::size_t, 3> t) {
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     return t;
   };
   for (auto v : truth.voronoi_vertices()) {
+    if (mesher.domain_side(v->point()) == CGAL::ON_UNBOUNDED_SIDE) continue;
     const auto o = truth.owners_around(v);
     for (std::size_t i = 1; i + 1 < o.size(); ++i) {
       const std::array<std::size_t, 3> t{{o[0], o[i], o[i + 1]}};
       const Point c = centroid(m, t);
-      if (c.x() > 0 && c.x() < 1 && c.y() > 0 && c.y() < 1) expected.insert(canonical(t));
+      if (mesher.domain().side(c) == CGAL::ON_BOUNDED_SIDE) expected.insert(canonical(t));
     }
   }
   for (const auto& t : m.triangles) got.insert(canonical(t));
@@ -365,6 +376,100 @@ TEST(Mesher, FrontalSeedsKeepTheBoundsWithFewerTriangles) {
   EXPECT_EQ(no_size.seed_frontally(), 0u);
 }
 
+
+// hypshock of metrics.md (delta 0.6) with sizes h and h/|g|: its long axis turns by 50 degrees
+// within one element near the tip of the shock curve 2x = sin 5y.
+Field shock(double h) {
+  return Field{[h](double x, double y) {
+    const double s = (1 - std::pow(std::tanh((2 * x - std::sin(5 * y)) / 0.6), 2)) / 0.6;
+    const double gx = 2 * s + 3 * x * x + y * y, gy = -5 * s * std::cos(5 * y) + 2 * x * y;
+    const double f = (1 - 1 / (gx * gx + gy * gy)) / (h * h);
+    return std::array<double, 3>{{1 / (h * h) + f * gx * gx, f * gx * gy, 1 / (h * h) + f * gy * gy}};
+  }};
+}
+
+// The rounding of diagram_metric() (20 significant bits per entry) bounds how far the
+// metrics compared here may differ in a direction: relative 1e-4 for these aspect ratios.
+double metric_length(const Metric& M, double x, double y) {
+  return CGAL::to_double(M.m11()) * x * x + 2 * CGAL::to_double(M.m12()) * x * y + CGAL::to_double(M.m22()) * y * y;
+}
+
+// With a size bound R, a site's metric in the diagram is the intersection of M at the site and
+// at the two points look_ahead R unit lengths away along M's long axis: it holds no more than
+// the three unit balls' common part and touches it, and a normalised traits class gives a
+// multiple of it. Where M does not change along that axis (a constant field, or one that
+// varies across the axis only), without a size bound or with no look-ahead, it is M's own.
+TEST(RefinementTraits, LookAheadIntersectsMAlongItsLongAxis) {
+  const Field turning = shock(0.1);
+  const Traits plain(turning, false), normalised(turning);
+  const Point p(FT(1, 2), FT(5, 16)); // near the tip of the shock
+  const Metric M = turning(p);
+  const double R = 0.58;
+  const Metric D = plain.diagram_metric(p, M, R);
+  // The long axis and the two points, computed here from the eigenvector of M's smaller eigenvalue.
+  const double a = CGAL::to_double(M.m11()), b = CGAL::to_double(M.m12()), c = CGAL::to_double(M.m22());
+  const double small = (a + c) / 2 - std::sqrt((a - c) * (a - c) / 4 + b * b);
+  double ux = b, uy = small - a;
+  const double n = std::hypot(ux, uy);
+  ux /= n, uy /= n;
+  const double reach = 0.8 * R / std::sqrt(small);
+  const Metric Mp = turning(Point(0.5 + reach * ux, 0.3125 + reach * uy)),
+               Mm = turning(Point(0.5 - reach * ux, 0.3125 - reach * uy));
+  double tightest = HUGE_VAL, widest = 0;
+  for (int i = 0; i < 720; ++i) {
+    const double x = std::cos(i * M_PI / 720), y = std::sin(i * M_PI / 720);
+    const double d = metric_length(D, x, y), m = metric_length(M, x, y);
+    const double larger = (std::max)({m, metric_length(Mp, x, y), metric_length(Mm, x, y)});
+    ASSERT_GE(d, larger * (1 - 1e-4)) << "direction " << i;
+    ASSERT_LE(d, (m + metric_length(Mp, x, y) + metric_length(Mm, x, y)) * (1 + 1e-4)) << "direction " << i;
+    tightest = (std::min)(tightest, d / larger);
+    widest = (std::max)(widest, d / m);
+  }
+  EXPECT_LT(tightest, 1 + 1e-3);
+  EXPECT_GT(widest, 1.5) << "the premise: M turns along its long axis here";
+  const Metric Dn = normalised.diagram_metric(p, M, R);
+  const double scale = CGAL::to_double(Dn.m11()) / CGAL::to_double(D.m11());
+  EXPECT_NEAR(CGAL::to_double(Dn.m12()), scale * CGAL::to_double(D.m12()), 1e-5 * std::abs(CGAL::to_double(Dn.m11())));
+  EXPECT_NEAR(CGAL::to_double(Dn.m22()), scale * CGAL::to_double(D.m22()), 1e-5 * CGAL::to_double(Dn.m22()));
+
+  auto same = [](const Metric& A, const Metric& B) {
+    return A.m11() == B.m11() && A.m12() == B.m12() && A.m22() == B.m22();
+  };
+  const Field across{[](double, double y) { // long axis x, sizes varying with y only
+    const double hy = 0.001 + 0.2 * std::abs(y - 0.5);
+    return std::array<double, 3>{{100, 0, 1 / (hy * hy)}};
+  }};
+  for (const Field& f : {constant(2575, -4286.8, 7525), across}) {
+    const Traits t(f);
+    EXPECT_TRUE(same(t.diagram_metric(p, f(p), R), t.diagram_metric(f(p))));
+  }
+  EXPECT_TRUE(same(normalised.diagram_metric(p, M, 0), normalised.diagram_metric(M)));
+  EXPECT_TRUE(same(Traits(turning, true, 0).diagram_metric(p, M, R), normalised.diagram_metric(M)));
+}
+
+// On a field that turns within an element (hypshock around the tip of its shock curve), the
+// look-ahead keeps every bound and the duality with far fewer triangles than sites measuring
+// with M alone (Section 9).
+TEST(Mesher, LookAheadKeepsTheBoundsWithFewerTriangles) {
+  const Field field = shock(0.1);
+  const Pslg tip = polygon({Point(FT(2, 5), FT(1, 5)), Point(FT(3, 5), FT(1, 5)), Point(FT(3, 5), FT(2, 5)),
+                            Point(FT(2, 5), FT(2, 5))});
+  const double R = 0.58;
+  std::size_t triangles[2];
+  for (int ahead = 0; ahead < 2; ++ahead) {
+    Mesher mesher(tip, Traits(field, true, ahead ? 0.8 : 0), Criteria(20, R));
+    mesher.seed_frontally();
+    mesher.refine_mesh();
+    EXPECT_FALSE(mesher.report().budget_exhausted || mesher.report().unresolved);
+    const Mesh m = mesher.mesh();
+    triangles[ahead] = m.triangles.size();
+    if (!ahead) continue;
+    expect_valid_triangulation(m, tip, FT(1, 25));
+    expect_quality(m, mesher, field, 20, R);
+    expect_dual_of_the_true_diagram(mesher, m);
+  }
+  EXPECT_LT(triangles[1], 0.85 * triangles[0]) << triangles[1] << " triangles looking ahead, " << triangles[0] << " not";
+}
 
 TEST(Mesher, FreeFunctionGivesTheMesherSMesh) {
   const Field field = constant(1, 0, 1);

@@ -161,7 +161,7 @@ public:
   const Criteria& criteria() const { return criteria_; }
   const Traits& traits() const { return traits_; }
   const Report& report() const { return report_; }
-  /// M at each site (the diagram uses Traits::diagram_metric of it).
+  /// M at each site (the diagram uses Traits::diagram_metric(p, M, R) of it).
   const std::vector<Metric_2>& size_metrics() const { return size_metric_; }
 
   /*!
@@ -190,7 +190,7 @@ public:
         const Metric_2 M = traits_.size_metric(Point_2(x, y));
         return Anisotropic_Voronoi_2::internal::Sym{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()),
                                                      CGAL::to_double(M.m22())}};
-      } catch (const Anisotropic_Voronoi_2::Invalid_metric_error&) { // no seed there
+      } catch (const Anisotropic_Voronoi_2::Error&) { // no seed there (no metric, or outside the field)
         return Anisotropic_Voronoi_2::internal::Sym{{nan, nan, nan}};
       }
     };
@@ -244,7 +244,7 @@ public:
         const Point_2 p(x[0], x[1]);
         if (on_a_segment(p)) continue; // it would be encroached upon for ever
         const std::ptrdiff_t nearest = sites.nearest_within(x, euclidean, 4 * cell);
-        insert_site(prepare(p), 0, boost::none,
+        insert_site(prepare(p, criteria_.size_bound()), 0, boost::none,
                     {nearest >= 0 ? site_of[std::size_t(nearest)] : report_.sites - 1});
       }
       sites.add(x, euclidean);
@@ -351,9 +351,13 @@ private:
     Site_filter filter;
   };
 
-  Prepared_site prepare(const Point_2& p) const {
+  // `spacing`: the distance in M from p to its nearest site, which bounds the look-ahead
+  // (Traits::diagram_metric) with the size bound: as refinement makes sites denser, their
+  // metrics in the diagram return to M itself, and with them Section 9's termination argument.
+  Prepared_site prepare(const Point_2& p, double spacing = 0) const {
     const Metric_2 M = traits_.size_metric(p);
-    const Site_2 s(p, traits_.diagram_metric(M));
+    const double R = criteria_.has_size_bound() ? (std::min)(criteria_.size_bound(), spacing) : 0;
+    const Site_2 s(p, traits_.diagram_metric(p, M, R));
     return {M, s, {traits_.approximate_site_2_object()(s), Anisotropic_Voronoi_2::internal::site_reach(s)}};
   }
 
@@ -430,7 +434,9 @@ private:
     const Point_2 z(A.x() + t * (B.x() - A.x()), A.y() + t * (B.y() - A.y()));
     const int marker = X_.segment_markers.empty() ? 0 : X_.segment_markers[s.segment];
     subs_[i].alive = false;
-    const std::size_t iz = insert_site(prepare(z), marker, boost::none, {s.a, s.b});
+    const double spacing = std::sqrt((std::min)(CGAL::to_double(size_metric_[s.a].squared_length(z - point(s.a))),
+                                                CGAL::to_double(size_metric_[s.b].squared_length(z - point(s.b)))));
+    const std::size_t iz = insert_site(prepare(z, spacing), marker, boost::none, {s.a, s.b});
     for (const Subsegment& half : {Subsegment{s.a, iz, s.segment, s.ta, t}, Subsegment{iz, s.b, s.segment, t, s.tb}}) {
       subs_.push_back(half);
       if (encroached(half)) encroached_.push_back(subs_.size() - 1);
@@ -472,7 +478,7 @@ private:
       }
       ++report_.rounding_failures;
     }
-    const Prepared_site c = prepare(p);
+    const Prepared_site c = prepare(p, std::sqrt(v.key));
     bool vetoed = false;
     for (std::size_t j = 0; j < subs_.size(); ++j)
       if (subs_[j].alive && encroaches(c.site, c.filter, subs_[j])) {

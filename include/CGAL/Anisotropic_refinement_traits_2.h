@@ -5,6 +5,7 @@
 
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/metric_intersection.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
@@ -26,7 +27,9 @@ namespace CGAL {
  * `MetricField` is a model of `AnisotropicMetricField_2`; `Backend` chooses the arrangement
  * traits of the loose diagram the mesher refines. With `determinant_normalized` (the default,
  * Section 9's variant) the diagram is defined by M' = (det M)^(-1/2) M while M judges sizes and
- * angles (see diagram_metric() for its rounding).
+ * angles (see diagram_metric() for its rounding). With `look_ahead` > 0 (the default 0.8) and a
+ * size bound, a site's metric in the diagram is first intersected with M a little way along
+ * the site's element (see diagram_metric(p, M, R)).
  */
 template <class MetricField,
           class Backend_ = Anisotropic_Voronoi_2::Bisector_conic_backend<typename MetricField::Kernel>>
@@ -41,11 +44,13 @@ public:
   typedef Backend_ Backend;
   typedef Loose_anisotropic_voronoi_diagram_2<Kernel, Backend> Diagram;
 
-  explicit Anisotropic_refinement_traits_2(const MetricField& field, bool determinant_normalized = true)
-    : field_(field), normalized_(determinant_normalized) {}
+  explicit Anisotropic_refinement_traits_2(const MetricField& field, bool determinant_normalized = true,
+                                           double look_ahead = 0.8)
+    : field_(field), normalized_(determinant_normalized), look_ahead_(look_ahead) {}
 
   const MetricField& metric_field() const { return field_; }
   bool determinant_normalized() const { return normalized_; }
+  double look_ahead() const { return look_ahead_; }
 
   /// M(p): judges sizes and angles.
   Metric_2 size_metric(const Point_2& p) const { return field_(p); }
@@ -65,6 +70,41 @@ public:
       if (a > 0 && FT(a) * FT(d) > FT(b) * FT(b)) return Metric_2(FT(a), FT(b), FT(d));
     }
     return normalized_ ? Metric_2(FT(c) * M.m11(), FT(c) * M.m12(), FT(c) * M.m22()) : M;
+  }
+
+  /*!
+   * The metric a site at p measures with in the diagram when triangles must have circumradius
+   * at most R in M (R = 0: no size bound), given M = M(p): diagram_metric() of the intersection
+   * of M with M at the two points `look_ahead` R unit lengths away along M's long axis, where
+   * p's triangles reach farthest. Where the field turns or shrinks within an element, a
+   * triangle must fit the metrics at all its corners and its centroid; a site shaped by M(p)
+   * alone gives triangles that the others reject, and refinement pays for them many times
+   * over. Computed in double and converted exactly (the diagram needs only a fixed positive
+   * definite metric per site); M itself where the field throws or the intersection is M
+   * (a constant field), or without a size bound or look-ahead.
+   */
+  Metric_2 diagram_metric(const Point_2& p, const Metric_2& M, double R) const {
+    namespace I = Anisotropic_Voronoi_2::internal;
+    if (!(look_ahead_ > 0) || !(R > 0)) return diagram_metric(M);
+    auto sym = [](const Metric_2& A) {
+      return I::Sym{{CGAL::to_double(A.m11()), CGAL::to_double(A.m12()), CGAL::to_double(A.m22())}};
+    };
+    const I::Sym A = sym(M);
+    // The unit eigenvector of A's smaller eigenvalue, scaled to look_ahead R in A.
+    const double phi = 0.5 * std::atan2(2 * A[1], A[0] - A[2]), mean = (A[0] + A[2]) / 2;
+    const double smaller = mean - std::hypot((A[0] - A[2]) / 2, A[1]);
+    const double reach = look_ahead_ * R / std::sqrt(smaller);
+    const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), dx = -std::sin(phi) * reach,
+                 dy = std::cos(phi) * reach;
+    I::Sym D = A;
+    for (double side : {-1.0, 1.0}) {
+      if (!std::isfinite(x + side * dx) || !std::isfinite(y + side * dy)) continue;
+      try {
+        D = I::intersection(D, sym(field_(Point_2(x + side * dx, y + side * dy))));
+      } catch (const Anisotropic_Voronoi_2::Error&) {} // no metric there, or outside the field
+    }
+    if (D == A || !I::is_metric(D) || !(FT(D[0]) * FT(D[2]) > FT(D[1]) * FT(D[1]))) return diagram_metric(M);
+    return diagram_metric(Metric_2(FT(D[0]), FT(D[1]), FT(D[2])));
   }
 
   /// A site as intervals around x, y, m11, m12, m22: what the filters of the predicates use.
@@ -383,6 +423,7 @@ private:
 
   MetricField field_;
   bool normalized_;
+  double look_ahead_;
 };
 
 } // namespace CGAL
