@@ -200,57 +200,8 @@ public:
     const auto seeds = Anisotropic_Voronoi_2::internal::frontal_seeds(
         vertices, X_.segments, criteria_.size_bound(), radius_ratio, spacing, budget,
         metric, inside);
-    // Inserted in spatial_sort's order, whose rounds fill Omega coarse to fine, each round along
-    // a curve: in the front's order, or along a segment, every new site would take a cell
-    // reaching across the empty rest of Omega.
-    typedef Simple_cartesian<double>::Point_2 Approximate_point;
-    const std::size_t interior = std::size_t(-1);
-    std::vector<Approximate_point> at;
-    std::vector<std::pair<std::size_t, double>> on; // segment and parameter, or `interior`
-    for (std::size_t s = 0; s < seeds.on_segments.size(); ++s)
-      for (double t : seeds.on_segments[s]) {
-        const Xy &a = vertices[X_.segments[s][0]], &b = vertices[X_.segments[s][1]];
-        at.emplace_back(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]));
-        on.emplace_back(s, t);
-      }
-    for (const Xy& x : seeds.inside) {
-      at.emplace_back(x[0], x[1]);
-      on.emplace_back(interior, 0.0);
-    }
-    std::vector<std::size_t> order(at.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    typedef Spatial_sort_traits_adapter_2<Simple_cartesian<double>,
-                                          typename Pointer_property_map<Approximate_point>::type> Sort_traits;
-    CGAL::spatial_sort(order.begin(), order.end(), Sort_traits(make_property_map(at)));
-    // Each is located from the site nearest to it so far (in doubles, by a grid of them).
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
-    for (const Xy& v : vertices)
-      xmin = (std::min)(xmin, v[0]), xmax = (std::max)(xmax, v[0]), ymin = (std::min)(ymin, v[1]), ymax = (std::max)(ymax, v[1]);
-    const double cell = std::sqrt((xmax - xmin) * (ymax - ymin) / double(vertices.size() + at.size())) + 1e-300;
-    const Anisotropic_Voronoi_2::internal::Sym euclidean{{1, 0, 1}};
-    Anisotropic_Voronoi_2::internal::Seed_grid sites(cell);
-    for (const Xy& v : vertices) sites.add(v, euclidean);
-    std::vector<std::size_t> site_of(vertices.size());
-    for (std::size_t i = 0; i < site_of.size(); ++i) site_of[i] = i;
     const std::size_t before = report_.sites;
-    for (std::size_t k : order) {
-      const Xy x{{at[k].x(), at[k].y()}};
-      if (on[k].first != interior) { // (located from the subsegment's ends)
-        const FT t(on[k].second);
-        const std::size_t i = subsegment_at(on[k].first, t);
-        if (i == subs_.size()) continue; // t rounded onto an end: no seed there
-        split_at(i, t);
-      } else {
-        const Point_2 p(x[0], x[1]);
-        if (on_a_segment(p)) continue; // it would be encroached upon for ever
-        const std::ptrdiff_t nearest = sites.nearest_within(x, euclidean, 4 * cell);
-        insert_site(prepare(p, criteria_.size_bound()), 0, boost::none,
-                    {nearest >= 0 ? site_of[std::size_t(nearest)] : report_.sites - 1});
-      }
-      sites.add(x, euclidean);
-      site_of.push_back(report_.sites - 1);
-      visitor.after_step(*this);
-    }
+    insert_seeds(vertices, seeds, visitor);
     report_.seeds = report_.sites - before;
     return report_.seeds;
   }
@@ -359,6 +310,63 @@ private:
     const double R = criteria_.has_size_bound() ? (std::min)(criteria_.size_bound(), spacing) : 0;
     const Site_2 s(p, traits_.diagram_metric(p, M, R));
     return {M, s, {traits_.approximate_site_2_object()(s), Anisotropic_Voronoi_2::internal::site_reach(s)}};
+  }
+
+  // Inserts the seeds (vertices: X's, in doubles) and calls visitor.after_step() after each.
+  template <class Visitor>
+  void insert_seeds(const std::vector<Anisotropic_Voronoi_2::internal::Xy>& vertices,
+                    const Anisotropic_Voronoi_2::internal::Frontal_seeds& seeds, Visitor& visitor) {
+    typedef Anisotropic_Voronoi_2::internal::Xy Xy;
+    // Inserted in spatial_sort's order, whose rounds fill Omega coarse to fine, each round along
+    // a curve: in the front's order, or along a segment, every new site would take a cell
+    // reaching across the empty rest of Omega.
+    typedef Simple_cartesian<double>::Point_2 Approximate_point;
+    const std::size_t interior = std::size_t(-1);
+    std::vector<Approximate_point> at;
+    std::vector<std::pair<std::size_t, double>> on; // segment and parameter, or `interior`
+    for (std::size_t s = 0; s < seeds.on_segments.size(); ++s)
+      for (double t : seeds.on_segments[s]) {
+        const Xy &a = vertices[X_.segments[s][0]], &b = vertices[X_.segments[s][1]];
+        at.emplace_back(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]));
+        on.emplace_back(s, t);
+      }
+    for (const Xy& x : seeds.inside) {
+      at.emplace_back(x[0], x[1]);
+      on.emplace_back(interior, 0.0);
+    }
+    std::vector<std::size_t> order(at.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    typedef Spatial_sort_traits_adapter_2<Simple_cartesian<double>,
+                                          typename Pointer_property_map<Approximate_point>::type> Sort_traits;
+    CGAL::spatial_sort(order.begin(), order.end(), Sort_traits(make_property_map(at)));
+    // Each is located from the site nearest to it so far (in doubles, by a grid of them).
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+    for (const Xy& v : vertices)
+      xmin = (std::min)(xmin, v[0]), xmax = (std::max)(xmax, v[0]), ymin = (std::min)(ymin, v[1]), ymax = (std::max)(ymax, v[1]);
+    const double cell = std::sqrt((xmax - xmin) * (ymax - ymin) / double(vertices.size() + at.size())) + 1e-300;
+    const Anisotropic_Voronoi_2::internal::Sym euclidean{{1, 0, 1}};
+    Anisotropic_Voronoi_2::internal::Seed_grid sites(cell);
+    for (const Xy& v : vertices) sites.add(v, euclidean);
+    std::vector<std::size_t> site_of(vertices.size());
+    for (std::size_t i = 0; i < site_of.size(); ++i) site_of[i] = i;
+    for (std::size_t k : order) {
+      const Xy x{{at[k].x(), at[k].y()}};
+      if (on[k].first != interior) { // (located from the subsegment's ends)
+        const FT t(on[k].second);
+        const std::size_t i = subsegment_at(on[k].first, t);
+        if (i == subs_.size()) continue; // t rounded onto an end: no seed there
+        split_at(i, t);
+      } else {
+        const Point_2 p(x[0], x[1]);
+        if (on_a_segment(p)) continue; // it would be encroached upon for ever
+        const std::ptrdiff_t nearest = sites.nearest_within(x, euclidean, 4 * cell);
+        insert_site(prepare(p, criteria_.size_bound()), 0, boost::none,
+                    {nearest >= 0 ? site_of[std::size_t(nearest)] : report_.sites - 1});
+      }
+      sites.add(x, euclidean);
+      site_of.push_back(report_.sites - 1);
+      visitor.after_step(*this);
+    }
   }
 
   // Records what the mesher keeps of a site the diagram now has.
