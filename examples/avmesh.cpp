@@ -45,8 +45,9 @@ const char* const usage =
     "--no-seeds:  with --max-radius, do not place sites front by front from the boundary\n"
     "             before refinement (then every site is a split point or a Voronoi vertex).\n"
     "--look-ahead: with --max-radius, each site measures in the diagram with the intersection\n"
-    "             of M at it and K R unit lengths both ways along M's long axis (default 0.8;\n"
-    "             0: M alone, as in Section 9), for fewer triangles where M turns.\n"
+    "             of its M and M turned as the field turns K R unit lengths both ways along\n"
+    "             M's long axis (default 0.8; 0: M alone, as in Section 9): fewer triangles\n"
+    "             where M turns within an element.\n"
     "--backend: the arrangement traits of the diagram: this package's filtered conic traits\n"
     "             (default) or CGAL's algebraic segment traits (slower; see the manual).\n"
     "--metric SPEC (default identity):\n";

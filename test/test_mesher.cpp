@@ -394,39 +394,55 @@ double metric_length(const Metric& M, double x, double y) {
   return CGAL::to_double(M.m11()) * x * x + 2 * CGAL::to_double(M.m12()) * x * y + CGAL::to_double(M.m22()) * y * y;
 }
 
-// With a size bound R, a site's metric in the diagram is the intersection of M at the site and
-// at the two points look_ahead R unit lengths away along M's long axis: it holds no more than
-// the three unit balls' common part and touches it, and a normalised traits class gives a
-// multiple of it. Where M does not change along that axis (a constant field, or one that
-// varies across the axis only), without a size bound or with no look-ahead, it is M's own.
-TEST(RefinementTraits, LookAheadIntersectsMAlongItsLongAxis) {
+// With a size bound R, a site's metric in the diagram is the intersection of M with M turned as
+// the field turns at the two points look_ahead R unit lengths away along M's long axis: it holds
+// no more than the three unit balls' common part and touches it, and a normalised traits class
+// gives a multiple of it. Where M does not turn along that axis (a constant field, one that
+// varies across the axis only, one whose sizes change along it), without a size bound or with
+// no look-ahead, it is M's own.
+TEST(RefinementTraits, LookAheadIntersectsMTurnedAlongItsLongAxis) {
   const Field turning = shock(0.1);
   const Traits plain(turning, false), normalised(turning);
   const Point p(FT(1, 2), FT(5, 16)); // near the tip of the shock
   const Metric M = turning(p);
   const double R = 0.58;
   const Metric D = plain.diagram_metric(p, M, R);
-  // The long axis and the two points, computed here from the eigenvector of M's smaller eigenvalue.
-  const double a = CGAL::to_double(M.m11()), b = CGAL::to_double(M.m12()), c = CGAL::to_double(M.m22());
-  const double small = (a + c) / 2 - std::sqrt((a - c) * (a - c) / 4 + b * b);
-  double ux = b, uy = small - a;
-  const double n = std::hypot(ux, uy);
-  ux /= n, uy /= n;
-  const double reach = 0.8 * R / std::sqrt(small);
-  const Metric Mp = turning(Point(0.5 + reach * ux, 0.3125 + reach * uy)),
-               Mm = turning(Point(0.5 - reach * ux, 0.3125 - reach * uy));
+  // Computed here from the eigenvectors: the long axis (smaller eigenvalue) of M, the two
+  // points, and M turned by the angle between the eigenvectors of the larger eigenvalues.
+  auto axis = [](const Metric& A, bool larger) {
+    const double a = CGAL::to_double(A.m11()), b = CGAL::to_double(A.m12()), c = CGAL::to_double(A.m22());
+    const double l = (a + c) / 2 + (larger ? 1 : -1) * std::sqrt((a - c) * (a - c) / 4 + b * b);
+    const double ux = b, uy = l - a, n = std::hypot(ux, uy);
+    return std::array<double, 3>{{ux / n, uy / n, l}};
+  };
+  const auto u = axis(M, false);
+  const double reach = 0.8 * R / std::sqrt(u[2]);
+  std::vector<std::array<double, 3>> bound{{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()), CGAL::to_double(M.m22())}}};
+  for (double side : {-1.0, 1.0}) {
+    const Metric B = turning(Point(0.5 + side * reach * u[0], 0.3125 + side * reach * u[1]));
+    const auto a = axis(M, true), b = axis(B, true);
+    const double t = std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]), c = std::cos(t), s = std::sin(t);
+    const double m[2][2] = {{bound[0][0], bound[0][1]}, {bound[0][1], bound[0][2]}}, q[2][2] = {{c, -s}, {s, c}};
+    double r[2][2] = {{0, 0}, {0, 0}}; // Q M Q^T
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        for (int k = 0; k < 2; ++k)
+          for (int l = 0; l < 2; ++l) r[i][j] += q[i][k] * m[k][l] * q[j][l];
+    bound.push_back({{r[0][0], r[0][1], r[1][1]}});
+  }
+  auto length = [](const std::array<double, 3>& A, double x, double y) { return A[0] * x * x + 2 * A[1] * x * y + A[2] * y * y; };
   double tightest = HUGE_VAL, widest = 0;
   for (int i = 0; i < 720; ++i) {
     const double x = std::cos(i * M_PI / 720), y = std::sin(i * M_PI / 720);
-    const double d = metric_length(D, x, y), m = metric_length(M, x, y);
-    const double larger = (std::max)({m, metric_length(Mp, x, y), metric_length(Mm, x, y)});
+    const double d = metric_length(D, x, y), m = length(bound[0], x, y);
+    const double larger = (std::max)({m, length(bound[1], x, y), length(bound[2], x, y)});
     ASSERT_GE(d, larger * (1 - 1e-4)) << "direction " << i;
-    ASSERT_LE(d, (m + metric_length(Mp, x, y) + metric_length(Mm, x, y)) * (1 + 1e-4)) << "direction " << i;
+    ASSERT_LE(d, (m + length(bound[1], x, y) + length(bound[2], x, y)) * (1 + 1e-4)) << "direction " << i;
     tightest = (std::min)(tightest, d / larger);
     widest = (std::max)(widest, d / m);
   }
   EXPECT_LT(tightest, 1 + 1e-3);
-  EXPECT_GT(widest, 1.5) << "the premise: M turns along its long axis here";
+  EXPECT_GT(widest, 1.2) << "the premise: M turns along its long axis here";
   const Metric Dn = normalised.diagram_metric(p, M, R);
   const double scale = CGAL::to_double(Dn.m11()) / CGAL::to_double(D.m11());
   EXPECT_NEAR(CGAL::to_double(Dn.m12()), scale * CGAL::to_double(D.m12()), 1e-5 * std::abs(CGAL::to_double(Dn.m11())));
@@ -439,7 +455,11 @@ TEST(RefinementTraits, LookAheadIntersectsMAlongItsLongAxis) {
     const double hy = 0.001 + 0.2 * std::abs(y - 0.5);
     return std::array<double, 3>{{100, 0, 1 / (hy * hy)}};
   }};
-  for (const Field& f : {constant(2575, -4286.8, 7525), across}) {
+  const Field along{[](double x, double) { // long axis x, its size varying along it
+    const double hx = 0.1 + 0.5 * x;
+    return std::array<double, 3>{{1 / (hx * hx), 0, 1e4}};
+  }};
+  for (const Field& f : {constant(2575, -4286.8, 7525), across, along}) {
     const Traits t(f);
     EXPECT_TRUE(same(t.diagram_metric(p, f(p), R), t.diagram_metric(f(p))));
   }

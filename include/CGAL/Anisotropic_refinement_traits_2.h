@@ -28,8 +28,8 @@ namespace CGAL {
  * traits of the loose diagram the mesher refines. With `determinant_normalized` (the default,
  * Section 9's variant) the diagram is defined by M' = (det M)^(-1/2) M while M judges sizes and
  * angles (see diagram_metric() for its rounding). With `look_ahead` > 0 (the default 0.8) and a
- * size bound, a site's metric in the diagram is first intersected with M a little way along
- * the site's element (see diagram_metric(p, M, R)).
+ * size bound, a site's metric in the diagram is first intersected with itself turned as M
+ * turns a little way along the site's element (see diagram_metric(p, M, R)).
  */
 template <class MetricField,
           class Backend_ = Anisotropic_Voronoi_2::Bisector_conic_backend<typename MetricField::Kernel>>
@@ -75,13 +75,16 @@ public:
   /*!
    * The metric a site at p measures with in the diagram when triangles must have circumradius
    * at most R in M (R = 0: no size bound), given M = M(p): diagram_metric() of the intersection
-   * of M with M at the two points `look_ahead` R unit lengths away along M's long axis, where
-   * p's triangles reach farthest. Where the field turns or shrinks within an element, a
-   * triangle must fit the metrics at all its corners and its centroid; a site shaped by M(p)
-   * alone gives triangles that the others reject, and refinement pays for them many times
-   * over. Computed in double and converted exactly (the diagram needs only a fixed positive
-   * definite metric per site); M itself where the field throws or the intersection is M
-   * (a constant field), or without a size bound or look-ahead.
+   * of M with M turned as the field turns at the two points `look_ahead` R unit lengths away
+   * along M's long axis, where p's triangles reach farthest. Where the field turns within an
+   * element, a triangle must fit the metrics at all its corners and its centroid; a site shaped
+   * by M(p) alone gives triangles that the others reject, and refinement pays for them many
+   * times over. Only the turn is taken from the field there, not its sizes: where M shrinks or
+   * stretches along the axis the size bound already refines, and intersecting with those
+   * metrics themselves would make the sites' cells needlessly small (twice the triangles on a
+   * background mesh of the tests). Computed in double and converted exactly (the diagram needs
+   * only a fixed positive definite metric per site); M itself where the field throws or does
+   * not turn (a constant field, `linear`), or without a size bound or look-ahead.
    */
   Metric_2 diagram_metric(const Point_2& p, const Metric_2& M, double R) const {
     namespace I = Anisotropic_Voronoi_2::internal;
@@ -100,7 +103,14 @@ public:
     for (double side : {-1.0, 1.0}) {
       if (!std::isfinite(x + side * dx) || !std::isfinite(y + side * dy)) continue;
       try {
-        D = I::intersection(D, sym(field_(Point_2(x + side * dx, y + side * dy))));
+        const I::Sym B = sym(field_(Point_2(x + side * dx, y + side * dy)));
+        const double b_mean = (B[0] + B[2]) / 2, b_radius = std::hypot((B[0] - B[2]) / 2, B[1]);
+        if (!(b_mean + b_radius > 1.2 * (b_mean - b_radius))) continue; // (nearly) round: no axis to follow
+        // A turned by the angle from its axes to B's: Q A Q^T, Q = [[c, -s], [s, c]].
+        const double t = 0.5 * std::atan2(2 * B[1], B[0] - B[2]) - phi, c = std::cos(t), s = std::sin(t);
+        D = I::intersection(D, I::Sym{{c * c * A[0] - 2 * c * s * A[1] + s * s * A[2],
+                                       c * s * (A[0] - A[2]) + (c * c - s * s) * A[1],
+                                       s * s * A[0] + 2 * c * s * A[1] + c * c * A[2]}});
       } catch (const Anisotropic_Voronoi_2::Error&) {} // no metric there, or outside the field
     }
     if (D == A || !I::is_metric(D) || !(FT(D[0]) * FT(D[2]) > FT(D[1]) * FT(D[1]))) return diagram_metric(M);

@@ -31,8 +31,8 @@ public:
   /// The metric a site at p measures with in the diagram, given M = `size_metric(p)` and the
   /// circumradius R in M that p's triangles are to have (0: no size bound): `diagram_metric(M)`,
   /// or that of a metric chosen from the field around p (the model's look-ahead intersects M
-  /// with M a little way along M's long axis). Any positive definite choice keeps the mesher's
-  /// guarantee, since the criteria judge triangles with M.
+  /// with M turned as the field turns a little way along M's long axis). Any positive definite
+  /// choice keeps the mesher's guarantee, since the criteria judge triangles with M.
   Metric_2 diagram_metric(const Kernel::Point_2& p, const Metric_2& M, double R) const;
 
   /// Intervals around a site's x, y, m11, m12, m22 (`std::array<Interval_nt<false>, 5>`):
