@@ -388,12 +388,6 @@ Field shock(double h) {
   }};
 }
 
-// The rounding of diagram_metric() (20 significant bits per entry) bounds how far the
-// metrics compared here may differ in a direction: relative 1e-4 for these aspect ratios.
-double metric_length(const Metric& M, double x, double y) {
-  return CGAL::to_double(M.m11()) * x * x + 2 * CGAL::to_double(M.m12()) * x * y + CGAL::to_double(M.m22()) * y * y;
-}
-
 // With a size bound R, a site's metric in the diagram is the intersection of M with M turned as
 // the field turns at the two points look_ahead R unit lengths away along M's long axis: it holds
 // no more than the three unit balls' common part and touches it, and a normalised traits class
@@ -430,11 +424,14 @@ TEST(RefinementTraits, LookAheadIntersectsMTurnedAlongItsLongAxis) {
           for (int l = 0; l < 2; ++l) r[i][j] += q[i][k] * m[k][l] * q[j][l];
     bound.push_back({{r[0][0], r[0][1], r[1][1]}});
   }
+  // The rounding of diagram_metric() (20 significant bits per entry) bounds how far the
+  // metrics compared here may differ in a direction: relative 1e-4 for these aspect ratios.
   auto length = [](const std::array<double, 3>& A, double x, double y) { return A[0] * x * x + 2 * A[1] * x * y + A[2] * y * y; };
+  const std::array<double, 3> d_entries{{CGAL::to_double(D.m11()), CGAL::to_double(D.m12()), CGAL::to_double(D.m22())}};
   double tightest = HUGE_VAL, widest = 0;
   for (int i = 0; i < 720; ++i) {
     const double x = std::cos(i * M_PI / 720), y = std::sin(i * M_PI / 720);
-    const double d = metric_length(D, x, y), m = length(bound[0], x, y);
+    const double d = length(d_entries, x, y), m = length(bound[0], x, y);
     const double larger = (std::max)({m, length(bound[1], x, y), length(bound[2], x, y)});
     ASSERT_GE(d, larger * (1 - 1e-4)) << "direction " << i;
     ASSERT_LE(d, (m + length(bound[1], x, y) + length(bound[2], x, y)) * (1 + 1e-4)) << "direction " << i;

@@ -187,9 +187,7 @@ public:
       const double nan = std::numeric_limits<double>::quiet_NaN();
       if (!std::isfinite(x) || !std::isfinite(y)) return Anisotropic_Voronoi_2::internal::Sym{{nan, nan, nan}};
       try {
-        const Metric_2 M = traits_.size_metric(Point_2(x, y));
-        return Anisotropic_Voronoi_2::internal::Sym{{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()),
-                                                     CGAL::to_double(M.m22())}};
+        return Anisotropic_Voronoi_2::internal::to_sym(traits_.size_metric(Point_2(x, y)));
       } catch (const Anisotropic_Voronoi_2::Error&) { // no seed there (no metric, or outside the field)
         return Anisotropic_Voronoi_2::internal::Sym{{nan, nan, nan}};
       }

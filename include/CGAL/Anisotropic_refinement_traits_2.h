@@ -89,10 +89,7 @@ public:
   Metric_2 diagram_metric(const Point_2& p, const Metric_2& M, double R) const {
     namespace I = Anisotropic_Voronoi_2::internal;
     if (!(look_ahead_ > 0) || !(R > 0)) return diagram_metric(M);
-    auto sym = [](const Metric_2& A) {
-      return I::Sym{{CGAL::to_double(A.m11()), CGAL::to_double(A.m12()), CGAL::to_double(A.m22())}};
-    };
-    const I::Sym A = sym(M);
+    const I::Sym A = I::to_sym(M);
     // The unit eigenvector of A's smaller eigenvalue, scaled to look_ahead R in A.
     const double phi = 0.5 * std::atan2(2 * A[1], A[0] - A[2]), mean = (A[0] + A[2]) / 2;
     const double smaller = mean - std::hypot((A[0] - A[2]) / 2, A[1]);
@@ -103,7 +100,7 @@ public:
     for (double side : {-1.0, 1.0}) {
       if (!std::isfinite(x + side * dx) || !std::isfinite(y + side * dy)) continue;
       try {
-        const I::Sym B = sym(field_(Point_2(x + side * dx, y + side * dy)));
+        const I::Sym B = I::to_sym(field_(Point_2(x + side * dx, y + side * dy)));
         const double b_mean = (B[0] + B[2]) / 2, b_radius = std::hypot((B[0] - B[2]) / 2, B[1]);
         if (!(b_mean + b_radius > 1.2 * (b_mean - b_radius))) continue; // (nearly) round: no axis to follow
         // A turned by the angle from its axes to B's: Q A Q^T, Q = [[c, -s], [s, c]].

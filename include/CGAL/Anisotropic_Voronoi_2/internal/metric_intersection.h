@@ -4,6 +4,8 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_METRIC_INTERSECTION_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_METRIC_INTERSECTION_H
 
+#include <CGAL/number_utils.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +15,12 @@ namespace Anisotropic_Voronoi_2 {
 namespace internal {
 
 typedef std::array<double, 3> Sym; // m11, m12, m22
+
+// An exact metric's entries, rounded to doubles.
+template <class Metric>
+Sym to_sym(const Metric& M) {
+  return {{CGAL::to_double(M.m11()), CGAL::to_double(M.m12()), CGAL::to_double(M.m22())}};
+}
 
 inline double squared_length(const Sym& M, double x, double y) {
   return M[0] * x * x + 2 * M[1] * x * y + M[2] * y * y;
