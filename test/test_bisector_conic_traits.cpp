@@ -520,7 +520,7 @@ TEST(CertifiedRoots, EnclosuresHoldInEveryRoundingMode) {
   namespace B = AV::internal::bisector_conic;
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> D(-1000000, 1000000);
-  int misses = 0, changed = 0, branches = 0;
+  int misses = 0, changed = 0, branches = 0, decided = 0;
   for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
     for (int k = 0; k < 1000; ++k) {
       std::array<Z, 6> c;
@@ -532,11 +532,26 @@ TEST(CertifiedRoots, EnclosuresHoldInEveryRoundingMode) {
       // c y^2 + y1(x) y + y0(x), over the scale 2^k of f's intervals: compare signs only
       const Q value = Q(f[2]) * y * y + B::evaluate(f.y1(), x) * y + B::evaluate(f.y0(), x);
       const Q y0 = B::evaluate(f.y0(), x), disc = B::evaluate(f.disc(), x);
+      // over a range of x (at its ends and middle) and on the line y = const
+      const Q x2 = x + Q(std::abs(D(rng)), 1000000);
+      const B::Interval range(ix.inf(), B::to_ia(x2).sup());
+      std::vector<std::pair<Q, Q>> on_range; // disc and the value on the line
+      for (const Q& t : {x, (x + x2) / 2, x2})
+        on_range.emplace_back(B::evaluate(f.disc(), t),
+                              Q(f[2]) * y * y + B::evaluate(f.y1(), t) * y + B::evaluate(f.y0(), t));
       CGAL::FPU_set_cw(mode);
       const B::Interval v = f.value(ix, iy), p = B::evaluate(B::to_ia(f.y0()), ix);
       const B::Interval up = B::Y_formula(std::make_shared<const Conic>(c), 1)(ix);
+      const B::Interval disc_on = f.disc_on(range), line = f.value_on_line(range, iy);
       if (CGAL::FPU_get_cw() != mode) ++changed;
       CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      auto has_sign_of = [](const B::Interval& i, const Q& q) {
+        return !((q > 0 && !(i.sup() > 0)) || (q < 0 && !(i.inf() < 0)));
+      };
+      for (const auto& dv : on_range) {
+        if (!has_sign_of(disc_on, dv.first) || !has_sign_of(line, dv.second)) ++misses;
+        if (disc_on.inf() > 0 || disc_on.sup() < 0) ++decided;
+      }
       if ((value > 0 && !(v.sup() > 0)) || (value < 0 && !(v.inf() < 0))) ++misses;
       if (!(Q(p.inf()) <= y0 && y0 <= Q(p.sup()))) ++misses;
       if (disc > 0) { // the upper branch satisfies the conic: f(x, y) = 0 inside its enclosure
@@ -548,6 +563,25 @@ TEST(CertifiedRoots, EnclosuresHoldInEveryRoundingMode) {
   EXPECT_EQ(misses, 0);
   EXPECT_EQ(changed, 0);
   EXPECT_GT(branches, 100);
+  EXPECT_GT(decided, 1000); // the range enclosures decide often enough to be worth it
+}
+
+// A pair of lines is never ruled out by the interval test; most other conics are.
+TEST(CertifiedRoots, LinePairsAreNeverRuledOut) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> D(-1000, 1000);
+  int ruled_out = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Z p = D(rng), q = D(rng) | 1, r = D(rng), s = D(rng), t = D(rng) | 1, u = D(rng);
+    // (p x + q y + r)(s x + t y + u)
+    const Conic pair(std::array<Z, 6>{{p * s, p * t + q * s, q * t, p * u + r * s, q * u + r * t, r * u}});
+    EXPECT_TRUE(pair.may_be_line_pair()) << p << " " << q << " " << r << " " << s << " " << t << " " << u;
+    std::array<Z, 6> c;
+    for (Z& z : c) z = Z(D(rng));
+    if (c[2] == 0) c[2] = 1;
+    if (!Conic(c).may_be_line_pair()) ++ruled_out;
+  }
+  EXPECT_GT(ruled_out, 450);
 }
 
 // The resultant in intervals encloses the exact one up to a positive scale: at random

@@ -514,7 +514,8 @@ private:
              q0.numerator() * (l / q0.denominator())}});
       }
     }
-    if (g->degree_in_y() == 2) { // a pair of rational lines: each on its own
+    if (g->degree_in_y() == 2 && (Bisector_conic_filter::exact_only() || g->may_be_line_pair())) {
+      // a pair of rational lines: each on its own
       const std::vector<std::shared_ptr<const Conic_2>> lines = rational_lines(*g);
       for (const auto& line : lines) make_x_monotone(Curve_2(line, cv.xmin(), cv.ymin(), cv.xmax(), cv.ymax()), oi);
       if (!lines.empty()) return oi;
@@ -531,26 +532,41 @@ private:
     auto roots_of = [&](const Polynomial_1& p) {
       return CGAL::is_zero(p) ? std::vector<std::pair<Algebraic_x, int>>() : real_roots(p, x0, x1);
     };
+    // Intervals over the x-range first: most boxes meet no vertical tangent and only some of
+    // their sides, and then these need no exact polynomial.
+    const Interval xs_range(x0.interval.inf(), x1.interval.sup());
+    auto certified = [](const Interval& v) { return v.inf() > 0 || v.sup() < 0; };
     const bool two = g->degree_in_y() == 2;
+    const bool disc_may_vanish =
+        two && (Bisector_conic_filter::exact_only() || !certified(g->disc_on(xs_range)));
     std::vector<std::pair<Algebraic_x, int>> disc_roots;
     if (two) {
-      disc_roots = roots_of(g->disc());
+      if (disc_may_vanish) disc_roots = roots_of(g->disc());
       add_inside(disc_roots, base);
     } else {
       add_inside(roots_of(g->y1()), base); // the pole
     }
     std::vector<Algebraic_x> crossings[2];
-    add_inside(roots_of(g->at_y(cv.ymin())), crossings[0]);
-    if (cv.ymax() != cv.ymin()) add_inside(roots_of(g->at_y(cv.ymax())), crossings[1]);
+    auto add_crossings = [&](const Rational& y, std::vector<Algebraic_x>& to) {
+      if (!Bisector_conic_filter::exact_only() && certified(g->value_on_line(xs_range, to_ia(y)))) return;
+      add_inside(roots_of(g->at_y(y)), to);
+    };
+    add_crossings(cv.ymin(), crossings[0]);
+    if (cv.ymax() != cv.ymin()) add_crossings(cv.ymax(), crossings[1]);
+    // The sign of disc at a rational x between the cuts, intervals first.
+    auto disc_sign = [&](const Algebraic_x& q) {
+      if (!disc_may_vanish) return CGAL::sign(g->disc_on(xs_range).inf());
+      return sign_at(g->disc(), q);
+    };
     const Y_formula bottom(cv.ymin()), top(cv.ymax());
     std::vector<int> branches;
     if (!two) branches = {0};
-    else if (CGAL::is_zero(g->disc())) branches = {1}; // a double line: one branch
+    else if (disc_may_vanish && CGAL::is_zero(g->disc())) branches = {1}; // a double line: one branch
     else branches = {1, -1};
     // Points where both branches meet are shared by their arcs.
     std::vector<std::pair<Algebraic_x, Point_2>> meeting;
     auto point_at = [&](const Algebraic_x& x, const Y_formula& y) {
-      if (two && sign_at(g->disc(), x) == ZERO) {
+      if (disc_may_vanish && sign_at(g->disc(), x) == ZERO) {
         for (const auto& m : meeting)
           if (cmp(m.first, x) == EQUAL) return m.second;
         meeting.emplace_back(x, Point_2(x, y));
@@ -583,7 +599,7 @@ private:
       boost::optional<Point_2> previous; // the right end of the last arc, shared by the next
       for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
         const Algebraic_x q(rational_between(xs[i], xs[i + 1]));
-        if (two && sign_at(g->disc(), q) != (branches.size() == 1 ? ZERO : POSITIVE)) continue;
+        if (two && disc_sign(q) != (branches.size() == 1 ? ZERO : POSITIVE)) continue;
         if (cmp_y(y, bottom, q) == SMALLER || cmp_y(y, top, q) == LARGER) { previous = boost::none; continue; }
         const Point_2 l = previous && cmp(previous->x(), xs[i]) == EQUAL ? *previous : point_at(xs[i], y);
         const Point_2 r = point_at(xs[i + 1], y);

@@ -195,6 +195,28 @@ public:
     const Fast_interval fy = fast(y);
     return safe((fast(ik_[2]) * fy + y1(fast(x))) * fy + y0(fast(x)));
   }
+  /// Enclosures over a range of x of disc and of the polynomial on the line y = const (scaled
+  /// as interval()), in the Taylor form at the range's middle: tighter than Horner's rule on
+  /// a wide range, so that they decide whether a box meets a vertical tangent or a side.
+  Interval disc_on(const Interval& x) const {
+    const Upward_rounding upward;
+    const std::array<Fast_interval, 3> d = disc_coefficients();
+    return safe(quadratic_on(d[2], d[1], d[0], x));
+  }
+  Interval value_on_line(const Interval& x, const Interval& y) const {
+    const Upward_rounding upward;
+    const Fast_interval fy = fast(y);
+    return safe(quadratic_on(fast(ik_[0]), fast(ik_[1]) * fy + fast(ik_[3]),
+                             (fast(ik_[2]) * fy + fast(ik_[4])) * fy + fast(ik_[5]), x));
+  }
+  /// False when the curve is certainly not a pair of lines: disc() = D2 x^2 + D1 x + D0 is not
+  /// a square, D1^2 - 4 D0 D2 being certified non-zero (in the scaled intervals).
+  bool may_be_line_pair() const {
+    const Upward_rounding upward;
+    const std::array<Fast_interval, 3> d = disc_coefficients();
+    const Interval t = safe(CGAL::square(d[1]) - 4 * d[0] * d[2]);
+    return !(t.inf() > 0 || t.sup() < 0);
+  }
   /// An enclosure of the polynomial (scaled as interval()) over a box.
   Interval value_on(const Interval_box& b) const { return internal::evaluate(ik_, b); }
   /// The same, while an Upward_rounding is alive.
@@ -204,7 +226,7 @@ public:
   }
   Fast_interval disc(const Fast_interval& x) const {
     const Fast_interval t = y1(x);
-    return t * t - 4 * fast(ik_[2]) * y0(x);
+    return CGAL::square(t) - 4 * fast(ik_[2]) * y0(x); // square: t * t is not >= 0 in intervals
   }
   /// The interval polynomials c, y1 and y0 (scaled as interval()), while an Upward_rounding
   /// is alive.
@@ -223,6 +245,20 @@ public:
   }
 
 private:
+  // D0, D1, D2 of disc() (scaled as interval()), while an Upward_rounding is alive.
+  std::array<Fast_interval, 3> disc_coefficients() const {
+    const Fast_interval a = fast(ik_[0]), b = fast(ik_[1]), c = fast(ik_[2]), d = fast(ik_[3]),
+                        e = fast(ik_[4]), f = fast(ik_[5]);
+    return {{CGAL::square(e) - 4 * c * f, 2 * b * e - 4 * c * d, CGAL::square(b) - 4 * a * c}};
+  }
+  // c2 x^2 + c1 x + c0 over x as p(m) + p'(m) t + c2 t^2 with t = x - m (rounding upward).
+  static Fast_interval quadratic_on(const Fast_interval& c2, const Fast_interval& c1,
+                                    const Fast_interval& c0, const Interval& x) {
+    const double m = 0.5 * x.inf() + 0.5 * x.sup();
+    const Fast_interval fm(m), t(-(m - x.inf()), x.sup() - m);
+    return (c2 * fm + c1) * fm + c0 + (2 * c2 * fm + c1) * t + c2 * CGAL::square(t);
+  }
+
   std::array<Integer, 6> k_;
   std::array<Interval, 6> ik_;
   Polynomial_1 y1_, y0_;
