@@ -41,6 +41,8 @@
 #include <string>
 #include <vector>
 
+#include "table_cells.h"
+
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
 namespace AV = CGAL::Anisotropic_Voronoi_2;
 typedef CGAL::Any_metric_field_2<K> Field;
@@ -72,17 +74,6 @@ struct Quality {
     }
   }
 };
-
-std::string fixed(double x, int digits) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << x;
-  return os.str();
-}
-
-// Bounds shown rounded the safe way: a minimum angle down, a maximum ratio up (to 0.1 and 0.01),
-// so that a printed 20.0 or 1.00 is never a rounded violation (1e-9 absorbs the doubles' error).
-std::string angle_down(double degrees) { return fixed(std::floor(degrees * 10 + 1e-9) / 10, 1); }
-std::string ratio_up(double r) { return fixed(std::ceil(r * 100 - 1e-9) / 100, 2); }
 
 void print_row(const std::string& mesher, const std::string& domain, const std::string& metric,
                double bound, std::size_t sites, std::size_t triangles, double seconds,

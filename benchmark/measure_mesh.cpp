@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "table_cells.h"
+
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;
 namespace AV = CGAL::Anisotropic_Voronoi_2;
 typedef CGAL::Anisotropic_mesh_criteria_2<K> Criteria;
@@ -131,17 +133,6 @@ Mesh read_mesh(const std::string& file) {
   if (*end != '\0') throw AV::Error(file + ": neither MSH 2.2 nor FreeFem++ .msh");
   return read_freefem(r, nv);
 }
-
-std::string fixed(double x, int digits) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << x;
-  return os.str();
-}
-
-// Bounds shown rounded the safe way: a minimum angle down, a maximum ratio up (to 0.1 and 0.01),
-// so that a printed 20.0 or 1.00 is never a rounded violation (1e-9 absorbs the doubles' error).
-std::string angle_down(double degrees) { return fixed(std::floor(degrees * 10 + 1e-9) / 10, 1); }
-std::string ratio_up(double r) { return fixed(std::ceil(r * 100 - 1e-9) / 100, 2); }
 
 int main(int argc, char** argv) {
   std::string mesher = "peer", domain = "?", seconds = "?";
