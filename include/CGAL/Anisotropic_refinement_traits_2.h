@@ -91,9 +91,8 @@ public:
     if (!(look_ahead_ > 0) || !(R > 0)) return diagram_metric(M);
     const I::Sym A = I::to_sym(M);
     // The unit eigenvector of A's smaller eigenvalue, scaled to look_ahead R in A.
-    const double phi = 0.5 * std::atan2(2 * A[1], A[0] - A[2]), mean = (A[0] + A[2]) / 2;
-    const double smaller = mean - std::hypot((A[0] - A[2]) / 2, A[1]);
-    const double reach = look_ahead_ * R / std::sqrt(smaller);
+    const I::Eigen_2 a = I::eigen(A);
+    const double phi = a.angle, reach = look_ahead_ * R / std::sqrt(a.mean - a.radius);
     const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), dx = -std::sin(phi) * reach,
                  dy = std::cos(phi) * reach;
     I::Sym D = A;
@@ -101,10 +100,10 @@ public:
       if (!std::isfinite(x + side * dx) || !std::isfinite(y + side * dy)) continue;
       try {
         const I::Sym B = I::to_sym(field_(Point_2(x + side * dx, y + side * dy)));
-        const double b_mean = (B[0] + B[2]) / 2, b_radius = std::hypot((B[0] - B[2]) / 2, B[1]);
-        if (!(b_mean + b_radius > 1.2 * (b_mean - b_radius))) continue; // (nearly) round: no axis to follow
+        const I::Eigen_2 b = I::eigen(B);
+        if (!(b.mean + b.radius > 1.2 * (b.mean - b.radius))) continue; // (nearly) round: no axis to follow
         // A turned by the angle from its axes to B's: Q A Q^T, Q = [[c, -s], [s, c]].
-        const double t = 0.5 * std::atan2(2 * B[1], B[0] - B[2]) - phi, c = std::cos(t), s = std::sin(t);
+        const double t = b.angle - phi, c = std::cos(t), s = std::sin(t);
         D = I::intersection(D, I::Sym{{c * c * A[0] - 2 * c * s * A[1] + s * s * A[2],
                                        c * s * (A[0] - A[2]) + (c * c - s * s) * A[1],
                                        s * s * A[0] + 2 * c * s * A[1] + c * c * A[2]}});

@@ -537,8 +537,8 @@ private:
     const Interval xs_range(x0.interval.inf(), x1.interval.sup());
     auto certified = [](const Interval& v) { return v.inf() > 0 || v.sup() < 0; };
     const bool two = g->degree_in_y() == 2;
-    const bool disc_may_vanish =
-        two && (Bisector_conic_filter::exact_only() || !certified(g->disc_on(xs_range)));
+    const Interval disc_range = two ? g->disc_on(xs_range) : Interval(0);
+    const bool disc_may_vanish = two && (Bisector_conic_filter::exact_only() || !certified(disc_range));
     std::vector<std::pair<Algebraic_x, int>> disc_roots;
     if (two) {
       if (disc_may_vanish) disc_roots = roots_of(g->disc());
@@ -555,7 +555,7 @@ private:
     if (cv.ymax() != cv.ymin()) add_crossings(cv.ymax(), crossings[1]);
     // The sign of disc at a rational x between the cuts, intervals first.
     auto disc_sign = [&](const Algebraic_x& q) {
-      if (!disc_may_vanish) return CGAL::sign(g->disc_on(xs_range).inf());
+      if (!disc_may_vanish) return CGAL::sign(disc_range.inf());
       return sign_at(g->disc(), q);
     };
     const Y_formula bottom(cv.ymin()), top(cv.ymax());

@@ -32,6 +32,16 @@ inline bool is_metric(const Sym& M) {
          M[0] * M[2] - M[1] * M[1] > 0;
 }
 
+// A symmetric matrix's eigen-decomposition: the angle of the eigenvector of its larger
+// eigenvalue, and the eigenvalues mean +- radius.
+struct Eigen_2 {
+  double angle, mean, radius;
+};
+inline Eigen_2 eigen(const Sym& M) {
+  return {0.5 * std::atan2(2 * M[1], M[0] - M[2]), (M[0] + M[2]) / 2,
+          std::hypot((M[0] - M[2]) / 2, M[1])};
+}
+
 // The intersection of two metrics: the largest whose unit ball lies in both of theirs, by
 // simultaneous reduction: with A = L L^T (Cholesky), C = L^-1 B L^-T = U diag(mu) U^T, the
 // intersection is L U diag(max(1, mu)) U^T L^T: A or B itself when one contains the other.
@@ -43,8 +53,8 @@ inline Sym intersection(const Sym& A, const Sym& B) {
   const double i11 = 1 / l11, i21 = -l21 / (l11 * l22), i22 = 1 / l22;
   const double c11 = i11 * i11 * B[0], c12 = i11 * (i21 * B[0] + i22 * B[1]),
                c22 = i21 * i21 * B[0] + 2 * i21 * i22 * B[1] + i22 * i22 * B[2];
-  const double phi = 0.5 * std::atan2(2 * c12, c11 - c22), co = std::cos(phi), si = std::sin(phi);
-  const double mean = (c11 + c22) / 2, radius = std::hypot((c11 - c22) / 2, c12);
+  const Eigen_2 e = eigen(Sym{{c11, c12, c22}});
+  const double co = std::cos(e.angle), si = std::sin(e.angle), mean = e.mean, radius = e.radius;
   // When one ball holds the other (up to rounding), the smaller ball's metric, as it is.
   const double tolerance = 1e-9;
   if (mean + radius <= 1 + tolerance) return A;
