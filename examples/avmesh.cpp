@@ -38,7 +38,7 @@ const char* const usage =
     "--min-angle: no angle below DEG degrees as measured by M at the vertices and centroid of\n"
     "             each triangle (default 20, at most 20.7); --max-radius: circumradius in M at\n"
     "             most R there (1/sqrt(3) ~ 0.58 gives unit edges). --max-sites: stop there and\n"
-    "             say so. --output: default INPUT without .poly. --format: default node,svg.\n"
+    "             say so. --output: default INPUT without .poly, plus .1. --format: default node,svg.\n"
     "--svg-diagram: draw the anisotropic Voronoi diagram under the mesh (like Figure 1).\n"
     "--convex-hull: mesh the convex hull of the input (triangle -c). --no-normalize: define the\n"
     "             diagram by M itself instead of (det M)^(-1/2) M (Section 9's variant).\n"
@@ -116,10 +116,11 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.help) return o;
   if (o.input.empty()) throw Usage_error("no input .poly file given");
-  if (o.output.empty()) {
+  if (o.output.empty()) { // Triangle's foo.1.*: foo.poly itself would be overwritten
     o.output = o.input;
     if (o.output.size() > 5 && o.output.compare(o.output.size() - 5, 5, ".poly") == 0)
       o.output.resize(o.output.size() - 5);
+    o.output += ".1";
   }
   std::istringstream f(o.formats);
   for (std::string x; std::getline(f, x, ',');)

@@ -126,6 +126,10 @@ if(TARGET avmesh)
   avmesh_cli_test(background_mesh 0
     "-DARGS=${poly}/unit_square.poly|--metric|file:background/square|--output|${out}/bg|--format|vtu"
     "-DSTDOUT_REGEX=metric: +background/square.*complete: +yes")
+  # Without --output, foo.poly gives foo.1.* (as Triangle does), never foo.poly over the input.
+  configure_file(${poly}/unit_square.poly ${out}/default_output.poly COPYONLY)
+  avmesh_cli_test(default_output 0 "-DARGS=${out}/default_output.poly|--format|node,svg"
+    "-DSTDOUT_REGEX=complete: +yes" -DSVG=${out}/default_output.1.svg "-DSVG_REGEX=<polygon")
   avmesh_cli_test(convex_hull 0 "-DARGS=${poly}/box.poly|--convex-hull|--output|${out}/box|--format|node"
     "-DSTDOUT_REGEX=input: .*8 vertices, 5 segments, 1 holes.*complete: +yes")
   # Both backends build the same mesh (an independent cross-check of the two traits classes).
