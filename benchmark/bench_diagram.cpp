@@ -62,7 +62,8 @@ void run(const std::string& input, const std::string& order, const std::string& 
     std::cout << "  last tenth " << last * 1e3 << " ms/insertion (" << 1 / last
               << " /s)  per insertion: faces searched " << double(st.faces_searched) / st.insertions
               << " bisectors " << double(st.bisectors) / st.insertions << " walks "
-              << double(st.walks) / st.insertions << "  time in search "
+              << double(st.walks) / st.insertions << " (overlays: " << st.local_overlays
+              << " local, " << st.zone_overlays << " zone)  time in search "
               << st.search_seconds << " s, overlay " << st.overlay_seconds << " s, merge "
               << st.merge_seconds << " s" << std::endl;
   } else {

@@ -65,7 +65,8 @@ std::vector<std::vector<std::size_t>> signature(const Loose& d) {
 // Section 7, exactly: every face inside the box has one owner; every site lies in a face it
 // owns; the newest site owns exactly one face; the surface is continuous, i.e. every arc
 // separates two sites and lies on their bisector, and every vertex is equidistant from the
-// owners of the faces around it.
+// owners of the faces around it. And the arrangement is no larger than the subdivision: no
+// vertex joins two edges of one curve.
 void expect_loose_definition(const Loose& d) {
   const auto& b = d.backend();
   const Diagram::Geom_traits::Construct_bisector_coefficients_2 bisector;
@@ -86,8 +87,15 @@ void expect_loose_definition(const Loose& d) {
     ASSERT_EQ(b.sign_at(bisector(d.sites()[o[0]], d.sites()[o[1]]), b.interior_point(e->curve())),
               CGAL::ZERO);
   }
+  const auto& traits = *d.envelope_traits();
   for (auto v = d.arrangement().vertices_begin(); v != d.arrangement().vertices_end(); ++v) {
     ASSERT_FALSE(v->is_isolated());
+    if (v->degree() == 2) { // not in the middle of one curve: a diagram has no such vertex
+      const auto h = v->incident_halfedges();
+      ASSERT_FALSE(traits.are_mergeable_2_object()(h->curve(), std::next(h)->curve()))
+          << "a redundant vertex at " << d.backend().to_double(v->point()).first << ", "
+          << d.backend().to_double(v->point()).second;
+    }
     const std::vector<std::size_t> o = d.owners(Loose::Vertex_const_handle(v));
     for (std::size_t i = 1; i < o.size(); ++i)
       ASSERT_EQ(b.sign_at(bisector(d.sites()[o[0]], d.sites()[o[i]]), v->point()), CGAL::ZERO);
@@ -349,16 +357,13 @@ TEST(Loose, HintedInsertionEqualsLocatedInsertion) {
   EXPECT_EQ(signature(a), signature(b));
 }
 
-// Points on arcs and at vertices, as a mesher finds them (midpoints of neighbours of a grid,
-// then the corners of their cells), in scattered order: inserted with the sites whose cells
-// hold them, they are located from those sites' faces, never by the walk, and the diagram is
-// the one insert(s) builds, which locates them from the site before and walks.
-TEST(Loose, InsertionNearSitesEqualsLocatedInsertion) {
-  Loose a(unit), b(unit);
+// A grid of 25 sites with the identity metric, then points on their arcs and at their
+// vertices, as a mesher finds them (midpoints of neighbours, then the corners of their
+// cells), in scattered order: bisectors through vertices, cocircular sites.
+std::pair<std::vector<Point>, std::vector<Point>> grid_arcs_and_corners() {
+  std::vector<Point> grid, on_arcs, at_vertices;
   for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j)
-      for (Loose* d : {&a, &b}) d->insert(Site(Point(FT(2 * i + 1, 10), FT(2 * j + 1, 10)), Metric()));
-  std::vector<Point> on_arcs, at_vertices;
+    for (int j = 0; j < 5; ++j) grid.emplace_back(FT(2 * i + 1, 10), FT(2 * j + 1, 10));
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 5; ++j) {
       on_arcs.emplace_back(FT(2 * i + 2, 10), FT(2 * j + 1, 10));
@@ -369,9 +374,20 @@ TEST(Loose, InsertionNearSitesEqualsLocatedInsertion) {
   std::shuffle(on_arcs.begin(), on_arcs.end(), rng);
   std::shuffle(at_vertices.begin(), at_vertices.end(), rng);
   on_arcs.insert(on_arcs.end(), at_vertices.begin(), at_vertices.end());
+  return {grid, on_arcs};
+}
+
+// The points of grid_arcs_and_corners(), inserted with the sites whose cells hold them, are
+// located from those sites' faces, never by the walk, and the diagram is the one insert(s)
+// builds, which locates them from the site before and walks.
+TEST(Loose, InsertionNearSitesEqualsLocatedInsertion) {
+  Loose a(unit), b(unit);
+  const auto points = grid_arcs_and_corners();
+  for (const Point& p : points.first)
+    for (Loose* d : {&a, &b}) d->insert(Site(p, Metric()));
   std::size_t off_faces = 0;
   const std::size_t walks_a = a.statistics().walks, walks_b = b.statistics().walks;
-  for (const Point& p : on_arcs) {
+  for (const Point& p : points.second) {
     SCOPED_TRACE(p);
     const std::vector<std::size_t> owners = b.locate(p);
     off_faces += !b.locate_face(p);
@@ -379,10 +395,55 @@ TEST(Loose, InsertionNearSitesEqualsLocatedInsertion) {
     b.insert(Site(p, Metric()), owners);
     ASSERT_EQ(signature(a), signature(b));
   }
-  EXPECT_GE(off_faces, on_arcs.size() / 2); // (each insertion moves some points into faces)
+  EXPECT_GE(off_faces, points.second.size() / 2); // (each insertion moves some points into faces)
   EXPECT_EQ(b.statistics().walks, walks_b);
   EXPECT_GT(a.statistics().walks, walks_a + 10);
   expect_loose_definition(b);
+}
+
+// Step 2 inserts a bisector at its cuts with the boundary of its owner's faces, or (set_overlay)
+// by a zone traversal of the arrangement: two independent paths to the same diagram, after
+// every insertion of random metrics, of a smooth field in spatial order and of the degenerate
+// points of grid_arcs_and_corners(). The local path does nearly all of the work: it hands
+// a bisector to the zone only in cases it does not handle.
+TEST(Loose, LocalOverlayEqualsZoneOverlay) {
+  std::vector<std::vector<Site>> inputs = {AV::random_sites<K>(12, 1, 30), AV::random_sites<K>(12, 7, 10),
+                                           AV::jittered_grid_sites<K>(144, 11), {}};
+  AV::reorder_sites(inputs[2], true, 11);
+  const auto points = grid_arcs_and_corners();
+  for (const auto& part : {points.first, points.second})
+    for (const Point& p : part) inputs[3].push_back(Site(p, Metric()));
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    SCOPED_TRACE("input " + std::to_string(k));
+    Loose a(unit), b(unit);
+    b.set_overlay(Loose::Overlay::zone);
+    for (const Site& v : inputs[k]) {
+      a.insert(v);
+      b.insert(v);
+      ASSERT_EQ(signature(a), signature(b)) << "after site " << a.sites().size() - 1;
+    }
+    expect_loose_definition(a);
+    expect_loose_definition(b);
+    expect_agrees_with_true_diagram(a, unsigned(k));
+    const auto &sa = a.statistics(), &sb = b.statistics();
+    EXPECT_EQ(sb.local_overlays, 0u);
+    EXPECT_EQ(sa.local_overlays + sa.zone_overlays, sb.zone_overlays);
+    EXPECT_LE(sa.zone_overlays * 50, sb.zone_overlays) << "the local path gave up too often";
+  }
+}
+
+// The bisector of a site with a much finer metric than its neighbour's is a small circle
+// around it, inside the neighbour's face: it meets no edge, and the zone inserts it.
+TEST(Loose, ClosedBisectorInsideAFaceGoesToTheZone) {
+  Loose d(unit);
+  for (const Point& p : {Point(FT(1, 2), FT(1, 2)), Point(FT(1, 8), FT(1, 8)), Point(FT(7, 8), FT(1, 8)),
+                         Point(FT(7, 8), FT(7, 8)), Point(FT(1, 8), FT(7, 8))})
+    insert_checked(d, Site(p, Metric()), 14);
+  const std::size_t zone = d.statistics().zone_overlays;
+  insert_checked(d, Site(Point(FT(9, 16), FT(1, 2)), Metric(FT(64), FT(0), FT(64))), 14);
+  EXPECT_EQ(d.statistics().zone_overlays, zone + 1);
+  EXPECT_EQ(d.voronoi_faces().size(), 6u);
+  EXPECT_EQ(d.owners(*d.locate_face(Point(FT(9, 16), FT(1, 2)))), std::vector<std::size_t>{5});
 }
 
 } // namespace

@@ -690,6 +690,9 @@ TEST(RefinementTraits, VoronoiVertexOnANearlyVerticalArcIsFoundInItsBox) {
                          Point(FT(65505, 131072), FT(2025, 131072)), Point(FT(65591, 131072), FT(69, 4096))})
     sites.emplace_back(p, traits.diagram_metric(traits.size_metric(p)));
   Any_traits::Diagram d(Any_traits::Diagram::default_box(sites));
+  // The zone insertion reaches the vertex through the curves that give it the wide box (the
+  // local overlay through others, with a box 1e-4 wide).
+  d.set_overlay(Any_traits::Diagram::Overlay::zone);
   for (const auto& s : sites) d.insert(s);
   bool found = false;
   for (auto v : d.voronoi_vertices()) {

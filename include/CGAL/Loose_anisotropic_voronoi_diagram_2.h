@@ -54,12 +54,16 @@ public:
   typedef typename Base::Box_2 Box_2;
   typedef typename Base::Point_2 Point_2;
   typedef typename Base::Face_const_handle Face_const_handle;
+  typedef typename Base::Arr_point_2 Arr_point_2;
+  typedef typename Base::Arr_curve_2 Arr_curve_2;
 
   /// Work counters, summed over all insertions (for benchmarks and tests).
   struct Statistics {
     std::size_t insertions = 0;
     std::size_t faces_searched = 0; ///< faces in the sets G
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
+    std::size_t local_overlays = 0; ///< bisectors inserted at their cuts (Overlay::local)
+    std::size_t zone_overlays = 0;  ///< bisectors inserted by a zone traversal
     std::size_t faces_merged = 0;   ///< faces given to new sites
     std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
     std::size_t near_walks = 0; ///< locate_near() calls not answered near the faces it started at
@@ -94,6 +98,20 @@ public:
   ~Loose_anisotropic_voronoi_diagram_2() { observer_.detach(); }
 
   const Statistics& statistics() const { return stats_; }
+
+  /*!
+   * How step 2 inserts the bisector of the new site s and an owner u of G. `local` (the
+   * default) cuts it where it meets the boundary of u's faces in G, splits those edges there
+   * and inserts the pieces inside these faces between the cut vertices, never looking at
+   * other faces. It hands the bisector to `zone` in the cases it does not handle: the
+   * bisector overlaps an edge of these faces, or is a closed curve that meets no edge (a
+   * small ellipse inside a face), or is a pair of lines that cross inside the box.
+   * `zone` inserts the whole clipped bisector with CGAL::insert(), a zone traversal through
+   * every face it crosses, and then removes its pieces inside faces of other owners. Both
+   * give the same diagram; `zone` alone is there to cross-check.
+   */
+  enum class Overlay { local, zone };
+  void set_overlay(Overlay o) { overlay_ = o; }
 
   /*!
    * Inserts s and returns its index. Throws Anisotropic_Voronoi_2::Invalid_site_error for a
@@ -168,6 +186,7 @@ private:
     On_bisector* on_bisector = nullptr;
     std::size_t owner = 0;
     std::vector<Halfedge_handle> fresh;
+    std::set<Vertex_handle> created; // the vertices created since it was last cleared
     std::vector<Face_handle> anchor;                           // by site
     std::map<const void*, std::vector<std::size_t>> anchored; // the sites a face is anchor of
     void add_anchor(Face_handle f) { // of the next site
@@ -204,6 +223,8 @@ private:
       if (it != on_bisector->end()) record(e2, it->second);
     }
     void before_remove_edge(Halfedge_handle e) override { forget(e); }
+    void after_create_vertex(Vertex_handle v) override { created.insert(v); }
+    void before_remove_vertex(Vertex_handle v) override { created.erase(v); }
     void before_merge_edge(Halfedge_handle, Halfedge_handle e2,
                            const typename Base::Arr_curve_2&) override {
       forget(e2); // e1 remains, on the same curve
@@ -230,6 +251,7 @@ private:
     const std::size_t n = this->sites_.size();
     this->check_new_site(s, n, taken_);
     new_bisectors_.clear();
+    observer_.created.clear();
     new_paraboloid_ = squared_distance(s);
     const Paraboloid ps{n, s, this->box_};
 
@@ -300,11 +322,17 @@ private:
         std::vector<typename Backend::Curve_or_point> parts;
         this->backend().clip_to_box(bisector(ps, ub.first).exact, clip_box(ub.second),
                                     std::back_inserter(parts));
+        std::vector<Arr_curve_2> curves;
         for (const auto& part : parts)
-          if (const auto* cv = boost::get<typename Base::Arr_curve_2>(&part)) {
-            CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), *cv, local);
-            ++stats_.bisectors;
-          }
+          if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
+        stats_.bisectors += curves.size();
+        if (overlay_ == Overlay::local && overlay_locally(ps, ub.first, curves, searched)) {
+          ++stats_.local_overlays;
+        } else {
+          for (const Arr_curve_2& cv : curves)
+            CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), cv, local);
+          ++stats_.zone_overlays;
+        }
         // Its pieces inside faces of other owners are redundant (d_s - d_w keeps one sign
         // across them, w's own bisector with s splits w's faces): removed now, the bisectors
         // inserted next do not meet them.
@@ -347,6 +375,9 @@ private:
     stats_.faces_merged += f.size();
     observer_.add_anchor(f.front());
     remove_redundant(searched, touched);
+    // A bisector that overlaps an edge of another pair (they lie on one line) leaves the
+    // edge split where the bisector's clipped piece ends.
+    merge_at(std::vector<Vertex_handle>(observer_.created.begin(), observer_.created.end()));
     stats_.merge_seconds += lap(t);
 
     this->sites_.push_back(s);
@@ -509,6 +540,265 @@ private:
         h->curve(), ps, Paraboloid{u, this->sites_[u], this->box_}));
   }
 
+  // Where the bisector being inserted meets the boundary of its owner's faces: at a vertex,
+  // or inside the edge of a halfedge of one of these faces.
+  struct Cut {
+    Arr_point_2 point;
+    boost::optional<Vertex_handle> vertex;
+    Halfedge_handle edge; // when inside an edge
+  };
+  // A piece of an x-monotone part of the bisector between cuts (index) or the part's ends (-1).
+  struct Piece {
+    Arr_curve_2 curve;
+    int left, right;
+    int inside; // in a face of the owner in G: 1, not: 0, unknown: -1
+  };
+
+  // Step 2 for the owner u, locally: the cuts of the clipped bisector (x-monotone `curves`)
+  // with the boundary of u's faces in G split it into pieces that each lie inside one face
+  // (no edge of these faces crosses them) or outside all of them. The edges are split at
+  // the cuts, and the pieces inside are inserted between the cut vertices and the points
+  // where two parts meet (vertical tangents). Every decision is taken before the first
+  // change: false, with the arrangement untouched, when a case is not handled here.
+  bool overlay_locally(const Paraboloid& ps, std::size_t u, const std::vector<Arr_curve_2>& curves,
+                       const std::set<Face_handle>& searched) {
+    const auto& tr = *this->traits_;
+    const auto equal = tr.equal_2_object();
+    const auto left_end = tr.construct_min_vertex_2_object();
+    const auto right_end = tr.construct_max_vertex_2_object();
+    auto ours = [&](Face_handle f) {
+      return this->has_owner(f) && this->owner(f) == u && searched.count(f) > 0;
+    };
+    std::vector<Halfedge_handle> boundary;
+    for (Face_handle g : searched) {
+      if (!ours(g)) continue;
+      if (g->number_of_isolated_vertices() > 0) return false;
+      for_each_boundary_halfedge(g, [&](Halfedge_handle h) { boundary.push_back(h); });
+    }
+    // The edges the bisector may cross: it keeps one sign near the others.
+    const Bisector& b = bisector(ps, u);
+    std::vector<Halfedge_handle> crossed;
+    for (Halfedge_handle h : boundary) {
+      if (ours(h->twin()->face())) return false; // (not left by insert())
+      const Bisector* e = edge_bisector(h);
+      if (Anisotropic_Voronoi_2::internal::may_vanish_on(e ? &e->intervals : nullptr, b.intervals,
+                                                         edge_box(h, e), 1, 3))
+        crossed.push_back(h);
+    }
+    typedef std::pair<Arr_point_2, typename Base::Envelope_traits::Multiplicity> Crossing;
+    typedef std::vector<boost::variant<Crossing, Arr_curve_2>> Intersections;
+    // The parts meet only at common ends, unless the bisector is a pair of crossing lines.
+    for (std::size_t i = 0; i < curves.size(); ++i)
+      for (std::size_t j = i + 1; j < curves.size(); ++j) {
+        Intersections xs;
+        tr.intersect_2_object()(curves[i], curves[j], std::back_inserter(xs));
+        for (const auto& x : xs) {
+          const Crossing* c = boost::get<Crossing>(&x);
+          auto is_end = [&](const Arr_curve_2& cv) {
+            return c && (equal(c->first, left_end(cv)) || equal(c->first, right_end(cv)));
+          };
+          if (!is_end(curves[i]) || !is_end(curves[j])) return false;
+        }
+      }
+    std::vector<Cut> cuts;
+    std::vector<std::vector<int>> on_curve(curves.size());
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      for (Halfedge_handle h : crossed) {
+        Intersections xs;
+        tr.intersect_2_object()(curves[i], h->curve(), std::back_inserter(xs));
+        for (const auto& x : xs) {
+          const Crossing* c = boost::get<Crossing>(&x);
+          if (!c) return false; // an overlap
+          Cut cut{c->first, boost::none, h};
+          for (Vertex_handle v : {h->source(), h->target()})
+            if (equal(c->first, v->point())) cut.vertex = v;
+          int k = 0;
+          while (k < int(cuts.size()) && !equal(cuts[k].point, cut.point)) ++k;
+          if (k == int(cuts.size())) cuts.push_back(cut);
+          else if (bool(cuts[k].vertex) != bool(cut.vertex) ||
+                   (cut.vertex ? *cuts[k].vertex != *cut.vertex
+                               : cuts[k].edge != h && cuts[k].edge != h->twin()))
+            return false;
+          if (std::find(on_curve[i].begin(), on_curve[i].end(), k) == on_curve[i].end())
+            on_curve[i].push_back(k);
+        }
+      }
+    }
+    // The pieces, and the face each enters at a cut.
+    const auto compare_xy = tr.compare_xy_2_object();
+    std::vector<Piece> pieces;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      std::vector<int>& on = on_curve[i];
+      std::sort(on.begin(), on.end(), [&](int a, int c) {
+        return compare_xy(cuts[a].point, cuts[c].point) == SMALLER;
+      });
+      Arr_curve_2 rest = curves[i];
+      int from = -1;
+      for (int k : on) {
+        if (equal(cuts[k].point, left_end(rest))) { from = k; continue; }
+        if (equal(cuts[k].point, right_end(rest))) break; // the last cut
+        Arr_curve_2 c1, c2;
+        tr.split_2_object()(rest, cuts[k].point, c1, c2);
+        pieces.push_back(Piece{c1, from, k, -1});
+        rest = c2;
+        from = k;
+      }
+      const int to = !on.empty() && equal(cuts[on.back()].point, right_end(rest)) ? on.back() : -1;
+      pieces.push_back(Piece{rest, from, to, -1});
+    }
+    for (Piece& p : pieces)
+      for (bool from_left : {true, false}) {
+        const int k = from_left ? p.left : p.right;
+        if (p.inside >= 0 || k < 0) continue;
+        const boost::optional<Face_handle> f =
+            cuts[k].vertex ? face_entered_at(*cuts[k].vertex, p.curve, from_left)
+                           : face_entered_inside(cuts[k].edge, p.curve, cuts[k].point, from_left);
+        if (!f) return false;
+        p.inside = ours(*f);
+      }
+    // Pieces that meet at an end of their parts lie in one face. A part's end where no other
+    // part meets it is on the clipping box (or on the box of the diagram), outside the
+    // closure of u's faces unless it is a cut: its piece is outside.
+    auto meets = [&](const Piece& p, const Piece& q, bool p_left) {
+      const Arr_point_2& e = p_left ? left_end(p.curve) : right_end(p.curve);
+      return (q.left < 0 && equal(e, left_end(q.curve))) || (q.right < 0 && equal(e, right_end(q.curve)));
+    };
+    auto free_end = [&](const Piece& p, bool at_left) {
+      if ((at_left ? p.left : p.right) >= 0) return false;
+      for (const Piece& q : pieces)
+        if (&q != &p && meets(p, q, at_left)) return false;
+      return true;
+    };
+    for (Piece& p : pieces)
+      if (free_end(p, true) || free_end(p, false)) {
+        if (p.inside == 1) return false; // (cannot be)
+        p.inside = 0;
+      }
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (Piece& p : pieces)
+        for (const Piece& q : pieces)
+          if (p.inside < 0 && q.inside >= 0 && &p != &q &&
+              ((p.left < 0 && meets(p, q, true)) || (p.right < 0 && meets(p, q, false)))) {
+            p.inside = q.inside;
+            changed = true;
+          }
+    }
+    // A closed curve inside a face or outside them all, without cuts: to the zone.
+    if (std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.inside < 0; }))
+      return false;
+    // The changes: split the edges at the cuts inside them where a piece inside ends (left
+    // to right along each edge), then insert these pieces, each once one of its ends has a
+    // vertex.
+    Base_arrangement& arr = *this->arr_;
+    std::vector<bool> used(cuts.size(), false);
+    for (const Piece& p : pieces)
+      if (p.inside == 1)
+        for (int k : {p.left, p.right})
+          if (k >= 0) used[k] = true;
+    std::vector<Vertex_handle> at(cuts.size());
+    std::map<const void*, std::vector<int>> by_edge;
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      if (!used[k]) continue;
+      if (cuts[k].vertex) {
+        at[k] = *cuts[k].vertex;
+        continue;
+      }
+      const Halfedge_handle h = cuts[k].edge;
+      by_edge[&*(h->direction() == ARR_LEFT_TO_RIGHT ? h : h->twin())].push_back(int(k));
+    }
+    for (auto& ek : by_edge) {
+      const Halfedge_handle h = cuts[ek.second.front()].edge;
+      Halfedge_handle e = h->direction() == ARR_LEFT_TO_RIGHT ? h : h->twin();
+      std::sort(ek.second.begin(), ek.second.end(), [&](int a, int c) {
+        return compare_xy(cuts[a].point, cuts[c].point) == SMALLER;
+      });
+      for (int k : ek.second) {
+        Arr_curve_2 c1, c2;
+        tr.split_2_object()(e->curve(), cuts[k].point, c1, c2);
+        e = arr.split_edge(e, c1, c2);
+        at[k] = e->target();
+        e = e->next();
+      }
+    }
+    std::vector<std::pair<Arr_point_2, Vertex_handle>> joints;
+    auto vertex_at = [&](const Piece& p, bool left) -> boost::optional<Vertex_handle> {
+      const int k = left ? p.left : p.right;
+      if (k >= 0) return at[k];
+      const Arr_point_2& e = left ? left_end(p.curve) : right_end(p.curve);
+      for (const auto& j : joints)
+        if (equal(j.first, e)) return j.second;
+      return boost::none;
+    };
+    std::vector<bool> done(pieces.size(), false);
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const Piece& p = pieces[i];
+        if (done[i] || p.inside != 1) continue;
+        const boost::optional<Vertex_handle> l = vertex_at(p, true), r = vertex_at(p, false);
+        if (l && r) {
+          arr.insert_at_vertices(p.curve, *l, *r);
+        } else if (l) {
+          joints.emplace_back(right_end(p.curve), arr.insert_from_left_vertex(p.curve, *l)->target());
+        } else if (r) {
+          joints.emplace_back(left_end(p.curve), arr.insert_from_right_vertex(p.curve, *r)->target());
+        } else {
+          continue;
+        }
+        done[i] = progress = true;
+      }
+    }
+    CGAL_postcondition(std::none_of(pieces.begin(), pieces.end(), [&](const Piece& p) {
+      return p.inside == 1 && !done[&p - &pieces[0]];
+    }));
+    return true;
+  }
+
+  // The face that the curve c enters at the vertex v, where it ends (at its left end if
+  // from_left), found around v as the arrangement finds it. If c runs along an edge from v,
+  // a face of that edge.
+  boost::optional<Face_handle> face_entered_at(Vertex_handle v, const Arr_curve_2& c,
+                                               bool from_left) const {
+    typedef typename Base_arrangement::Traits_adaptor_2 Adaptor; // what the arrangement holds
+    const auto between = static_cast<const Adaptor*>(this->arr_->geometry_traits())->is_between_cw_2_object();
+    const Halfedge_handle first = v->incident_halfedges(); // the halfedges into v
+    Halfedge_handle curr = first, next = curr->next()->twin();
+    if (curr == next) return curr->face();
+    bool equal_curr, equal_next;
+    while (!between(c, from_left, curr->curve(), curr->direction() == ARR_RIGHT_TO_LEFT,
+                    next->curve(), next->direction() == ARR_RIGHT_TO_LEFT, v->point(),
+                    equal_curr, equal_next)) {
+      if (equal_curr || equal_next) return (equal_curr ? curr : next)->face();
+      curr = next;
+      next = curr->next()->twin();
+      if (curr == first) return boost::none;
+    }
+    return curr->face();
+  }
+
+  // The face that the curve c enters at the point p inside the edge of h, where c ends (at
+  // its left end if from_left); none if they overlap there. A halfedge's face lies to its
+  // left: above it when it runs left to right, west of it when it runs upwards.
+  boost::optional<Face_handle> face_entered_inside(Halfedge_handle h, const Arr_curve_2& c,
+                                                   const Arr_point_2& p, bool from_left) const {
+    const auto& tr = *this->traits_;
+    const bool vertical = tr.is_vertical_2_object()(c);
+    bool above_or_west;
+    if (tr.is_vertical_2_object()(h->curve())) {
+      if (vertical) return boost::none;
+      above_or_west = !from_left;
+    } else if (vertical) { // up from its lower end
+      above_or_west = from_left;
+    } else {
+      const Comparison_result r = from_left ? tr.compare_y_at_x_right_2_object()(c, h->curve(), p)
+                                            : tr.compare_y_at_x_left_2_object()(c, h->curve(), p);
+      if (r == EQUAL) return boost::none;
+      above_or_west = r == LARGER;
+    }
+    return above_or_west == (h->direction() == ARR_LEFT_TO_RIGHT) ? h->face() : h->twin()->face();
+  }
+
   // The sites anchored at g, which a new site took, move to a neighbour of g that they own
   // (the rest of their cell, across the new bisector), so that anchors do not drift away.
   void reanchor(Face_handle g) {
@@ -559,9 +849,14 @@ private:
       }
       arr.remove_edge(e);
     }
-    // Two edges on one curve through a vertex of degree two become one.
+    merge_at(std::vector<Vertex_handle>(ends.begin(), ends.end()));
+  }
+
+  // Merges the two edges at each of the vertices vs of degree two when they form one curve.
+  void merge_at(const std::vector<Vertex_handle>& vs) {
+    Base_arrangement& arr = *this->arr_;
     const auto& traits = *this->traits_;
-    for (Vertex_handle v : ends) {
+    for (Vertex_handle v : vs) {
       if (v->degree() != 2) continue;
       const Halfedge_handle a = v->incident_halfedges(), b = std::next(v->incident_halfedges());
       if (!traits.are_mergeable_2_object()(a->curve(), b->curve())) continue;
@@ -582,6 +877,7 @@ private:
   Conic_coefficients new_paraboloid_;
   mutable std::map<std::pair<std::size_t, std::size_t>, Bisector> bisectors_, new_bisectors_;
   Split_observer observer_;
+  Overlay overlay_ = Overlay::local;
   mutable Statistics stats_; // locate_near() counts too
 };
 

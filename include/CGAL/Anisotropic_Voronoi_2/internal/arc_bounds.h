@@ -57,20 +57,22 @@ inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
 }
 
 /*!
- * Whether g may be negative at a point of the curve f = 0 in the box b (null f: at a point of
- * b), false only when that is certain. A box of a long arc holds much where the arc is not:
- * b is halved across its longer side, depth first, keeping the halves where f may vanish and
- * g may be negative, down to `depth` halvings and `budget` boxes in all.
+ * Whether g may be negative (or, if `zero`, vanish) at a point of the curve f = 0 in the box
+ * b (null f: at a point of b), false only when that is certain. A box of a long arc holds
+ * much where the arc is not: b is halved across its longer side, depth first, keeping the
+ * halves where f may vanish and g may be negative (vanish), down to `depth` halvings and
+ * `budget` boxes in all.
  */
-inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
-                               const Interval_box& b, int depth = 10, int budget = 64) {
+inline bool may_be_on(const Interval_conic* f, const Interval_conic& g, const Interval_box& b,
+                      bool zero, int depth, int budget) {
   const Upward_rounding upward; // once for all the evaluations
   boost::container::small_vector<std::pair<Interval_box, int>, 16> todo = {{b, 0}};
   while (!todo.empty()) {
     const Interval_box c = todo.back().first;
     const int level = todo.back().second;
     todo.pop_back();
-    if (evaluate(g, c).inf() > 0) continue;
+    const Interval w = evaluate(g, c);
+    if (w.inf() > 0 || (zero && w.sup() < 0)) continue;
     if (f) {
       const Interval v = evaluate(*f, c);
       if (v.inf() > 0 || v.sup() < 0) continue;
@@ -85,6 +87,18 @@ inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
     todo.push_back({across_x ? Interval_box{lo, c.y} : Interval_box{c.x, lo}, level + 1});
   }
   return false;
+}
+
+/// Whether g may be negative at a point of the curve f = 0 in b, as may_be_on().
+inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
+                               const Interval_box& b, int depth = 10, int budget = 64) {
+  return may_be_on(f, g, b, false, depth, budget);
+}
+
+/// Whether g may vanish at a point of the curve f = 0 in b, as may_be_on().
+inline bool may_vanish_on(const Interval_conic* f, const Interval_conic& g, const Interval_box& b,
+                          int depth = 10, int budget = 64) {
+  return may_be_on(f, g, b, true, depth, budget);
 }
 
 /*!
