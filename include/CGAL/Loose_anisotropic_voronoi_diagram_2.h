@@ -26,8 +26,8 @@ namespace CGAL {
  * It grows by insert(), the three steps of Section 8: locate the new site s; find the faces G
  * that the face f of s's paraboloid below the current surface meets, by a search across
  * shared edges that crosses an edge only if s may be nearer than the edge's owners somewhere
- * on it; overlay f with G by inserting, for each owner u of G, the bisector of s and u clipped
- * to a box around u's faces in G, less its pieces inside faces of other owners; give f to s
+ * on it; overlay f with G by inserting, for each owner u of G, the pieces of the bisector of
+ * s and u (clipped to a box around u's faces in G) that lie inside u's faces; give f to s
  * and remove the edges and vertices that became redundant. The search and the clipping boxes
  * are decided with certified intervals; every decision that shapes the diagram is exact.
  *
