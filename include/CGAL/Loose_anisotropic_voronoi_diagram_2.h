@@ -671,7 +671,7 @@ private:
     };
     for (Piece& p : pieces)
       if (free_end(p, true) || free_end(p, false)) {
-        if (p.inside == 1) return false; // (cannot be)
+        if (p.inside == 1) return false; // inside at a cut, outside at an end: not trusted
         p.inside = 0;
       }
     for (bool changed = true; changed;) {
