@@ -575,7 +575,8 @@ private:
       if (g->number_of_isolated_vertices() > 0) return false;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) { boundary.push_back(h); });
     }
-    // The edges the bisector may cross: it keeps one sign near the others.
+    // The edges the bisector may cross: it keeps one sign near the others. One halving is
+    // enough: a deeper test cost more than the exact intersections it saved.
     const Bisector& b = bisector(ps, u);
     std::vector<Halfedge_handle> crossed;
     for (Halfedge_handle h : boundary) {

@@ -97,7 +97,7 @@ inline bool may_be_negative_on(const Interval_conic* f, const Interval_conic& g,
 
 /// Whether g may vanish at a point of the curve f = 0 in b, as may_be_on().
 inline bool may_vanish_on(const Interval_conic* f, const Interval_conic& g, const Interval_box& b,
-                          int depth = 10, int budget = 64) {
+                          int depth, int budget) {
   return may_be_on(f, g, b, true, depth, budget);
 }
 
