@@ -648,6 +648,58 @@ TEST(CertifiedRoots, HugeCoefficientsStayInTheFilter) {
   EXPECT_EQ(AV::Bisector_conic_filter::failures(), 0u);
 }
 
+// h is a combination of f and g (independent) iff the 3 x 6 matrix of their coefficients has
+// rank 2: all its 3 x 3 minors vanish. An oracle that shares nothing with is_combination().
+bool rank_two(const Conic& h, const Conic& f, const Conic& g) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = i + 1; j < 6; ++j)
+      for (int k = j + 1; k < 6; ++k) {
+        const Z m = h[i] * (f[j] * g[k] - f[k] * g[j]) - h[j] * (f[i] * g[k] - f[k] * g[i]) +
+                    h[k] * (f[i] * g[j] - f[j] * g[i]);
+        if (m != 0) return false;
+      }
+  return true;
+}
+
+TEST(CertifiedRoots, IsCombinationMatchesTheRankOfTheCoefficients) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coefficient(-50, 50), factor(-9, 9);
+  auto conic = [](const std::array<Z, 6>& k) { return Conic(k); };
+  int combinations = 0, others = 0;
+  for (unsigned scale : {0u, 90u, 1100u}) { // small, beyond doubles' precision, beyond their range
+    for (int trial = 0; trial < 300; ++trial) {
+      std::array<Z, 6> f, g, h;
+      for (int i = 0; i < 6; ++i) {
+        f[i] = Z(coefficient(rng)) * power_of_two(scale) + Z(coefficient(rng));
+        g[i] = Z(coefficient(rng)) * power_of_two(scale) + Z(coefficient(rng));
+      }
+      if (std::all_of(f.begin(), f.end(), [](const Z& z) { return z == 0; }) ||
+          std::all_of(g.begin(), g.end(), [](const Z& z) { return z == 0; }))
+        continue;
+      const Z a(factor(rng)), b(factor(rng));
+      for (int i = 0; i < 6; ++i) h[i] = a * f[i] + b * g[i];
+      // off the pencil by one unit in one coefficient: below doubles' precision at scale 90
+      if (trial % 2) h[trial % 6] += 1;
+      if (std::all_of(h.begin(), h.end(), [](const Z& z) { return z == 0; })) continue;
+      const Conic cf = conic(f), cg = conic(g), ch = conic(h);
+      const bool independent = cf != cg;
+      const bool expected = independent ? rank_two(ch, cf, cg) : ch == cf;
+      for (bool exact_only : {false, true}) {
+        AV::Bisector_conic_filter::set_exact_only(exact_only);
+        EXPECT_EQ(BC::is_combination(ch, cf, cg), expected) << "scale " << scale << " trial " << trial;
+      }
+      AV::Bisector_conic_filter::set_exact_only(false);
+      ++(expected ? combinations : others);
+    }
+  }
+  EXPECT_GT(combinations, 300);
+  EXPECT_GT(others, 300);
+  // One curve twice: h is a combination iff it is that curve.
+  const Conic c = conic({{Z(1), Z(0), Z(1), Z(0), Z(0), Z(-1)}});
+  EXPECT_TRUE(BC::is_combination(c, c, c));
+  EXPECT_FALSE(BC::is_combination(conic({{Z(1), Z(0), Z(1), Z(0), Z(0), Z(-2)}}), c, c));
+}
+
 // ---- whole arrangements and diagrams against the algebraic backend ----
 
 typedef CGAL::Simple_cartesian<CGAL::Gmpq> K;

@@ -148,7 +148,7 @@ public:
     }
     const Y_formula on_line(line, 0);
     const auto r = internal::bisector_conic::resultant_y(*cv.support(), *line);
-    if (CGAL::is_zero(r)) // the line is a component of the support
+    if (internal::bisector_conic::is_zero(r)) // the line is a component of the support
       return compare_y(cv.y(), on_line, Algebraic_x(internal::bisector_conic::rational_between(
                                             cv.left().x(), cv.right().x()))) == EQUAL;
     for (const auto& x : internal::bisector_conic::real_roots(r, cv.left().x(), cv.right().x()))

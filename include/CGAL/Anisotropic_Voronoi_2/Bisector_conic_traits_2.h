@@ -136,7 +136,7 @@ public:
         return false;
       if (c1.is_vertical() || c1.y().same_as(c2.y())) return true;
       // Distinct supports agree along a whole arc only on a common component.
-      if (!CGAL::is_zero(internal::bisector_conic::resultant_y(*c1.support(), *c2.support())))
+      if (!internal::bisector_conic::is_zero(internal::bisector_conic::resultant_y(*c1.support(), *c2.support())))
         return false;
       const Algebraic_x q(internal::bisector_conic::rational_between(c1.left().x(), c1.right().x()));
       return internal::bisector_conic::compare_y(c1.y(), c2.y(), q) == EQUAL;
@@ -231,7 +231,7 @@ private:
                                          const X_monotone_curve_2& c2) {
     if (*c1.support() == *c2.support()) return c1.support()->disc();
     const Polynomial_1 r = internal::bisector_conic::resultant_y(*c1.support(), *c2.support());
-    if (CGAL::is_zero(r))
+    if (internal::bisector_conic::is_zero(r))
       throw Backend_error("bisector conic traits: curves with a common component");
     return r;
   }
@@ -270,7 +270,7 @@ private:
                               : (cmp(c1.left().x(), c2.left().x()) == LARGER ? c1.left().x()
                                                                              : c2.left().x());
     const Polynomial_1 m = meeting_polynomial(c1, c2);
-    if (!CGAL::is_zero(m))
+    if (!internal::bisector_conic::is_zero(m))
       for (const auto& r : internal::bisector_conic::real_roots(m, right ? p.x() : limit,
                                                                 right ? limit : p.x())) {
         const Comparison_result to_p = cmp(r.first, p.x());
@@ -439,21 +439,21 @@ private:
   static std::vector<std::shared_ptr<const Conic_2>> rational_lines(const Conic_2& f) {
     const Polynomial_1& d = f.disc();
     Integer D[3] = {Integer(0), Integer(0), Integer(0)};
-    if (!CGAL::is_zero(d))
+    if (!internal::bisector_conic::is_zero(d))
       for (int i = 0; i <= d.degree(); ++i) D[i] = d[i];
-    if (CGAL::is_negative(D[0]) || CGAL::is_negative(D[2]) || D[1] * D[1] != 4 * D[0] * D[2] ||
+    if (internal::bisector_conic::is_negative(D[0]) || internal::bisector_conic::is_negative(D[2]) || D[1] * D[1] != 4 * D[0] * D[2] ||
         !mpz_perfect_square_p(D[0].mpz()) || !mpz_perfect_square_p(D[2].mpz()))
       return {};
     Integer p, q;
     mpz_sqrt(p.mpz(), D[2].mpz());
     mpz_sqrt(q.mpz(), D[0].mpz());
-    if (CGAL::is_zero(p) ? false : CGAL::is_negative(D[1])) q = -q; // 2 p q = D1
+    if (internal::bisector_conic::is_zero(p) ? false : internal::bisector_conic::is_negative(D[1])) q = -q; // 2 p q = D1
     const std::array<Integer, 6>& k = f.coefficients(); // b = k[1], c = k[2], e = k[4]
     std::vector<std::shared_ptr<const Conic_2>> r;
     for (int s : {1, -1}) {
       r.push_back(std::make_shared<const Conic_2>(std::array<Integer, 6>{
           {Integer(0), Integer(0), Integer(0), k[1] - s * p, 2 * k[2], k[4] - s * q}}));
-      if (CGAL::is_zero(p) && CGAL::is_zero(q)) break;
+      if (internal::bisector_conic::is_zero(p) && internal::bisector_conic::is_zero(q)) break;
     }
     return r;
   }
@@ -466,7 +466,7 @@ private:
                                   OutputIterator oi) {
     const Rational d((*g)[3]), e((*g)[4]), f((*g)[5]);
     Rational lo = cv.xmin(), hi = cv.xmax();
-    if (!CGAL::is_zero(d)) { // where the line meets y = ymin and y = ymax
+    if (!internal::bisector_conic::is_zero(d)) { // where the line meets y = ymin and y = ymax
       Rational a = -(e * cv.ymin() + f) / d, b = -(e * cv.ymax() + f) / d;
       if (b < a) std::swap(a, b);
       lo = (std::max)(lo, a);
@@ -501,7 +501,7 @@ private:
     if (f->degree_in_y() == 1 && f->y1().degree() == 1) {
       // (b x + e) y + y0(x): a vertical line x = -e/b is a component iff y0 vanishes there.
       const Rational pole(-f->y1()[0], f->y1()[1]);
-      if (CGAL::is_zero(evaluate(f->y0(), pole))) {
+      if (internal::bisector_conic::is_zero(evaluate(f->y0(), pole))) {
         const std::array<Integer, 6>& k = f->coefficients();
         vertical_at(Algebraic_x(pole), std::make_shared<const Conic_2>(std::array<Integer, 6>{
                                            {Integer(0), Integer(0), Integer(0), k[1], Integer(0), k[4]}}));
@@ -530,7 +530,7 @@ private:
         if (cmp(r.first, x0) == LARGER && cmp(r.first, x1) == SMALLER) to.push_back(r.first);
     };
     auto roots_of = [&](const Polynomial_1& p) {
-      return CGAL::is_zero(p) ? std::vector<std::pair<Algebraic_x, int>>() : real_roots(p, x0, x1);
+      return internal::bisector_conic::is_zero(p) ? std::vector<std::pair<Algebraic_x, int>>() : real_roots(p, x0, x1);
     };
     // Intervals over the x-range first: most boxes meet no vertical tangent and only some of
     // their sides, and then these need no exact polynomial.
@@ -553,20 +553,25 @@ private:
     };
     add_crossings(cv.ymin(), crossings[0]);
     if (cv.ymax() != cv.ymin()) add_crossings(cv.ymax(), crossings[1]);
-    // The sign of disc at a rational x between the cuts, intervals first.
-    auto disc_sign = [&](const Algebraic_x& q) {
+    // The sign of disc at x, intervals first (the curve's own enclosures, not the
+    // polynomial's).
+    auto disc_sign = [&](const Algebraic_x& x) {
       if (!disc_may_vanish) return CGAL::sign(disc_range.inf());
-      return sign_at(g->disc(), q);
+      if (!Bisector_conic_filter::exact_only()) {
+        const Interval d = g->disc(x.interval);
+        if (d.inf() > 0 || d.sup() < 0) return CGAL::sign(d.inf());
+      }
+      return sign_at(g->disc(), x);
     };
     const Y_formula bottom(cv.ymin()), top(cv.ymax());
     std::vector<int> branches;
     if (!two) branches = {0};
-    else if (disc_may_vanish && CGAL::is_zero(g->disc())) branches = {1}; // a double line: one branch
+    else if (disc_may_vanish && internal::bisector_conic::is_zero(g->disc())) branches = {1}; // a double line: one branch
     else branches = {1, -1};
     // Points where both branches meet are shared by their arcs.
     std::vector<std::pair<Algebraic_x, Point_2>> meeting;
     auto point_at = [&](const Algebraic_x& x, const Y_formula& y) {
-      if (disc_may_vanish && sign_at(g->disc(), x) == ZERO) {
+      if (disc_may_vanish && disc_sign(x) == ZERO) {
         for (const auto& m : meeting)
           if (cmp(m.first, x) == EQUAL) return m.second;
         meeting.emplace_back(x, Point_2(x, y));
@@ -609,7 +614,7 @@ private:
     }
     // Isolated points: double roots of a discriminant negative on both sides.
     for (const auto& r : disc_roots)
-      if (r.second == 2 && CGAL::is_negative(g->disc().lcoeff())) {
+      if (r.second == 2 && internal::bisector_conic::is_negative(g->disc().lcoeff())) {
         const Y_formula y(g, 1);
         if (cmp_y(y, bottom, r.first) != SMALLER && cmp_y(y, top, r.first) != LARGER)
           *oi++ = Make_x_monotone_result(Point_2(r.first, y));

@@ -32,7 +32,7 @@ static_assert(std::is_same<Algebraic_kernel::Bound, Rational>::value, "rational 
 /// largest to [1, 2): the same signs as p, and no overflow of doubles for huge integers.
 inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
   std::vector<Interval> r;
-  if (CGAL::is_zero(p)) return r;
+  if (is_zero(p)) return r;
   const long top = max_bit_length(p);
   for (const Integer& z : p) r.push_back(scaled_interval(z, top));
   return r;
@@ -42,13 +42,13 @@ inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
 /// pseudo-remainder sequence: at our degrees (at most 8) several times faster than CGAL's
 /// modular gcd, whose set-up per prime dominates there.
 inline Polynomial_1 common_factor(Polynomial_1 a, Polynomial_1 b) {
-  CGAL_precondition(!CGAL::is_zero(a) && !CGAL::is_zero(b));
+  CGAL_precondition(!is_zero(a) && !is_zero(b));
   if (a.degree() < b.degree()) std::swap(a, b);
   while (b.degree() > 0) {
     Polynomial_1 q, r;
     Integer d;
     Polynomial_1::pseudo_division(a, b, q, r, d);
-    if (CGAL::is_zero(r)) return b;
+    if (is_zero(r)) return b;
     a = b;
     r.scalar_div(r.content());
     b = r;
@@ -311,7 +311,7 @@ inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, do
 /// Real roots (sorted) of a non-zero polynomial, with their multiplicities: the kernel's.
 inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p) {
   std::vector<std::pair<Algebraic_x, int>> r;
-  CGAL_precondition(!CGAL::is_zero(p));
+  CGAL_precondition(!is_zero(p));
   if (p.degree() == 0) return r;
   if (p.degree() == 1) {
     r.emplace_back(Algebraic_x(Rational(-p[0], p[1])), 1);
@@ -377,7 +377,7 @@ inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p
                                                            const Algebraic_x& lo,
                                                            const Algebraic_x& hi) {
   std::vector<std::pair<Algebraic_x, int>> r;
-  CGAL_precondition(!CGAL::is_zero(p));
+  CGAL_precondition(!is_zero(p));
   if (p.degree() == 0) return r;
   if (p.degree() > 1) {
     const auto shared = std::make_shared<const Polynomial_1>(p);
@@ -459,7 +459,7 @@ inline Rational rational_between(const Algebraic_x& a, const Algebraic_x& b) {
 /// Exact sign of p at x, interval first. At a certified root of q, p vanishes iff
 /// gcd(p, q) changes sign on the bracket.
 inline Sign sign_at(const Polynomial_1& p, const Algebraic_x& x) {
-  if (CGAL::is_zero(p)) return ZERO;
+  if (is_zero(p)) return ZERO;
   if (p.degree() == 0) return CGAL::sign(p[0]);
   if (!Bisector_conic_filter::exact_only()) {
     const Interval v = evaluate(scaled_intervals(p), x.interval);

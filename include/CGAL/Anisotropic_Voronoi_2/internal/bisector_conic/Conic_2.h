@@ -4,6 +4,7 @@
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_BISECTOR_CONIC_CONIC_2_H
 
 #include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Gmpq.h>
@@ -29,6 +30,13 @@ typedef Gmpq Rational;
 typedef CGAL::Polynomial<Integer> Polynomial_1; // in x
 typedef Interval_nt<> Interval;
 
+// Zero and sign tests that allocate nothing: CGAL's is_zero() and is_negative() compare a
+// Gmpz, a Gmpq or a polynomial with a temporary zero, which is an allocation each time.
+inline bool is_zero(const Integer& z) { return mpz_sgn(z.mpz()) == 0; }
+inline bool is_zero(const Rational& q) { return mpq_sgn(q.mpq()) == 0; }
+inline bool is_zero(const Polynomial_1& p) { return p.degree() == 0 && is_zero(p[0]); }
+inline bool is_negative(const Integer& z) { return mpz_sgn(z.mpz()) < 0; }
+
 inline Interval to_ia(const Integer& z) { return Interval(CGAL::to_interval(z)); }
 inline Interval to_ia(const Rational& q) { return Interval(internal::to_interval(q)); }
 
@@ -37,14 +45,14 @@ template <class Range>
 long max_bit_length(const Range& zs) {
   long top = 0;
   for (const Integer& z : zs)
-    if (!CGAL::is_zero(z)) top = std::max(top, long(mpz_sizeinbase(z.mpz(), 2)));
+    if (!is_zero(z)) top = std::max(top, long(mpz_sizeinbase(z.mpz(), 2)));
   return top;
 }
 
 /// An enclosure of z / 2^(top - 1) for top >= the bit length of z: huge integers do not
 /// overflow doubles.
 inline Interval scaled_interval(const Integer& z, long top) {
-  if (CGAL::is_zero(z)) return Interval(0);
+  if (is_zero(z)) return Interval(0);
   long e;
   const double d = mpz_get_d_2exp(&e, z.mpz()); // truncated: |d| <= |z| / 2^e < |d| + ulp
   const double u = std::nextafter(d, d > 0 ? 1.0 : -1.0);
@@ -115,14 +123,14 @@ inline Interval evaluate(const std::vector<Interval>& p, const Interval& x) {
 }
 inline std::vector<Interval> to_ia(const Polynomial_1& p) {
   std::vector<Interval> r;
-  if (CGAL::is_zero(p)) return r;
+  if (is_zero(p)) return r;
   for (int i = 0; i <= p.degree(); ++i) r.push_back(to_ia(p[i]));
   return r;
 }
 // Horner's rule in integers on p homogenised at x = n/d: the sum of p_i n^i d^(deg-i), over
 // d^deg, canonicalised once (in Rational every step would take two gcds).
 inline Rational evaluate(const Polynomial_1& p, const Rational& x) {
-  if (CGAL::is_zero(p)) return Rational(0);
+  if (is_zero(p)) return Rational(0);
   const Integer &n = x.numerator(), &d = x.denominator();
   Integer r = p[p.degree()], dk(1);
   for (int i = p.degree() - 1; i >= 0; --i) {
@@ -144,8 +152,8 @@ public:
     for (const Integer& z : k_) mpz_gcd(g.mpz(), g.mpz(), z.mpz());
     CGAL_precondition(g != 0);
     int first = 0;
-    while (CGAL::is_zero(k_[first])) ++first;
-    if (CGAL::is_negative(k_[first])) g = -g;
+    while (is_zero(k_[first])) ++first;
+    if (is_negative(k_[first])) g = -g;
     if (g != 1) // (the callers' coefficients are mostly primitive already)
       for (Integer& z : k_) z /= g;
     const Integer &a = k_[0], &b = k_[1], &d = k_[3], &e = k_[4], &f = k_[5];
@@ -166,8 +174,8 @@ public:
 
   /// 2 if c != 0, 1 if the curve is a graph y = -y0/y1 (c = 0), 0 if only vertical lines.
   int degree_in_y() const {
-    if (!CGAL::is_zero(k_[2])) return 2;
-    return CGAL::is_zero(y1_) ? 0 : 1;
+    if (!is_zero(k_[2])) return 2;
+    return is_zero(y1_) ? 0 : 1;
   }
   const Integer& y2() const { return k_[2]; }
   const Polynomial_1& y1() const { return y1_; }
@@ -235,9 +243,19 @@ public:
   Interval_polynomial y0_interval() const { return {ik_[5], ik_[3], ik_[0]}; }
   /// The conic restricted to the horizontal line y = y0, times the square of y0's denominator.
   Polynomial_1 at_y(const Rational& y) const {
-    const Integer n = y.numerator(), m = y.denominator();
-    return Polynomial_1(k_[2] * n * n + k_[4] * n * m + k_[5] * m * m, k_[1] * n * m + k_[3] * m * m,
-                        k_[0] * m * m);
+    // (c n + e m) n + f m^2, (b n + d m) m, a m^2 for y = n / m, in place
+    const mpz_srcptr n = mpq_numref(y.mpq()), m = mpq_denref(y.mpq());
+    Integer c0, c1, c2, m2;
+    mpz_mul(m2.mpz(), m, m);
+    mpz_mul(c0.mpz(), k_[2].mpz(), n);
+    mpz_addmul(c0.mpz(), k_[4].mpz(), m);
+    mpz_mul(c0.mpz(), c0.mpz(), n);
+    mpz_addmul(c0.mpz(), k_[5].mpz(), m2.mpz());
+    mpz_mul(c1.mpz(), k_[1].mpz(), n);
+    mpz_addmul(c1.mpz(), k_[3].mpz(), m);
+    mpz_mul(c1.mpz(), c1.mpz(), m);
+    mpz_mul(c2.mpz(), k_[0].mpz(), m2.mpz());
+    return Polynomial_1(c0, c1, c2);
   }
   /// The y-coefficients of the polynomial at a rational x: {y^0, y^1, y^2}.
   std::array<Rational, 3> at_x(const Rational& x) const {
@@ -266,15 +284,45 @@ private:
 };
 
 /// Whether h = alpha f + beta g for rationals alpha, beta: then h vanishes wherever f and g do.
+/// For any pair i < j with d = f_i g_j - f_j g_i != 0, that holds iff d h = a f + b g with
+/// a = h_i g_j - h_j g_i and b = f_i h_j - f_j h_i. Intervals first, on the enclosures that
+/// each curve scales by its own power of two (which changes no answer): most candidates fail
+/// one of the six equations by far. Exactly in place (GMP operators allocate every result).
 inline bool is_combination(const Conic_2& h, const Conic_2& f, const Conic_2& g) {
+  if (!Bisector_conic_filter::exact_only()) {
+    const Upward_rounding upward;
+    auto pair = [](const Conic_2& p, const Conic_2& q, int i, int j) {
+      return fast(p.interval(i)) * fast(q.interval(j)) - fast(p.interval(j)) * fast(q.interval(i));
+    };
+    auto nonzero = [](const Fast_interval& v) { return v.inf() > 0 || v.sup() < 0; };
+    bool decided = false;
+    for (int i = 0; i < 6 && !decided; ++i)
+      for (int j = i + 1; j < 6 && !decided; ++j) {
+        const Fast_interval d = pair(f, g, i, j);
+        if (!nonzero(d)) continue;
+        const Fast_interval a = pair(h, g, i, j), b = pair(f, h, i, j);
+        for (int k = 0; k < 6; ++k)
+          if (nonzero(d * fast(h.interval(k)) - a * fast(f.interval(k)) - b * fast(g.interval(k))))
+            return false;
+        decided = true; // undecided by intervals: exactly
+      }
+  }
+  Integer d, a, b, r;
   for (int i = 0; i < 6; ++i)
     for (int j = i + 1; j < 6; ++j) {
-      const Integer d = f[i] * g[j] - f[j] * g[i];
-      if (CGAL::is_zero(d)) continue;
-      // the only candidate: d h = (h_i g_j - h_j g_i) f + (f_i h_j - f_j h_i) g
-      const Integer a = h[i] * g[j] - h[j] * g[i], b = f[i] * h[j] - f[j] * h[i];
-      for (int k = 0; k < 6; ++k)
-        if (d * h[k] != a * f[k] + b * g[k]) return false;
+      mpz_mul(d.mpz(), f[i].mpz(), g[j].mpz());
+      mpz_submul(d.mpz(), f[j].mpz(), g[i].mpz());
+      if (mpz_sgn(d.mpz()) == 0) continue;
+      mpz_mul(a.mpz(), h[i].mpz(), g[j].mpz());
+      mpz_submul(a.mpz(), h[j].mpz(), g[i].mpz());
+      mpz_mul(b.mpz(), f[i].mpz(), h[j].mpz());
+      mpz_submul(b.mpz(), f[j].mpz(), h[i].mpz());
+      for (int k = 0; k < 6; ++k) {
+        mpz_mul(r.mpz(), d.mpz(), h[k].mpz());
+        mpz_submul(r.mpz(), a.mpz(), f[k].mpz());
+        mpz_submul(r.mpz(), b.mpz(), g[k].mpz());
+        if (mpz_sgn(r.mpz()) != 0) return false;
+      }
       return true;
     }
   return h == f; // f and g are the same curve (normalised coefficients)
@@ -292,10 +340,10 @@ inline std::array<Integer, 15> pencil_coordinates(const Conic_2& f, const Conic_
       mpz_submul(r[k].mpz(), f[j].mpz(), g[i].mpz());
       mpz_gcd(content.mpz(), content.mpz(), r[k].mpz());
     }
-  CGAL_precondition(!CGAL::is_zero(content));
+  CGAL_precondition(!is_zero(content));
   for (const Integer& z : r)
-    if (!CGAL::is_zero(z)) {
-      if (CGAL::is_negative(z)) mpz_neg(content.mpz(), content.mpz());
+    if (!is_zero(z)) {
+      if (is_negative(z)) mpz_neg(content.mpz(), content.mpz());
       break;
     }
   for (Integer& z : r) mpz_divexact(z.mpz(), z.mpz(), content.mpz());

@@ -19,8 +19,8 @@ namespace bisector_conic {
  */
 class Y_formula {
 public:
-  Y_formula() : value_(0) {}
-  explicit Y_formula(const Rational& y) : value_(y) {}
+  Y_formula() : value_(0), interval_(0) {}
+  explicit Y_formula(const Rational& y) : value_(y), interval_(to_ia(y)) {}
   Y_formula(std::shared_ptr<const Conic_2> conic, int branch)
     : conic_(std::move(conic)), branch_(branch) {
     CGAL_precondition(conic_->degree_in_y() == 2 ? (branch_ == 1 || branch_ == -1)
@@ -40,7 +40,7 @@ public:
 
   /// An enclosure of y over the x-interval (unbounded where the branch has a pole there).
   Interval operator()(const Interval& x) const {
-    if (!conic_) return to_ia(value_);
+    if (!conic_) return interval_;
     const Upward_rounding upward;
     const Fast_interval fx = fast(x);
     if (branch_ == 0) return safe(-conic_->y0(fx) / conic_->y1(fx));
@@ -73,6 +73,7 @@ private:
   std::shared_ptr<const Conic_2> conic_;
   int branch_ = 0;
   Rational value_;
+  Interval interval_; // of the constant (a rational's enclosure costs a division)
 };
 
 /// Exact sign of a + b sqrt(w) at x, where w(x) >= 0.
