@@ -239,6 +239,49 @@ TEST(ArcBounds, EnclosuresHoldInEveryRoundingMode) {
   EXPECT_EQ(changed, 0);
 }
 
+// The same over boxes: the value at exact points of the box (corners, centre, random dyadic
+// points) lies in the enclosure, in every rounding mode, and the enclosure is no wider than
+// the Taylor form at the centre evaluated term by term in CGAL's own intervals.
+TEST(ArcBounds, EnclosuresOverBoxesHoldAndAreTight) {
+  namespace I = AV::internal;
+  typedef CGAL::Interval_nt<true> CI;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-10, 10), W(0, 1);
+  int misses = 0, wider = 0;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
+    for (int k = 0; k < 500; ++k) {
+      std::array<FT, 6> f;
+      for (FT& c : f) c = FT(U(rng)) / 3;
+      const I::Interval_conic fi = I::interval_conic(f);
+      const double x = U(rng), y = U(rng), w = std::ldexp(W(rng), -(k % 30)), h = std::ldexp(W(rng), -(k % 7));
+      const I::Interval_box b{I::Interval(x, x + w), I::Interval(y, y + h)};
+      CGAL::FPU_set_cw(mode);
+      const I::Interval v = I::evaluate(fi, b);
+      CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+      auto value = [&](const FT& X, const FT& Y) {
+        return f[0] * X * X + f[1] * X * Y + f[2] * Y * Y + f[3] * X + f[4] * Y + f[5];
+      };
+      std::vector<std::pair<FT, FT>> points = {{FT(x), FT(y)}, {FT(x) + FT(w), FT(y)},
+                                               {FT(x), FT(y) + FT(h)}, {FT(x) + FT(w), FT(y) + FT(h)}};
+      for (int i = 0; i < 8; ++i) points.emplace_back(FT(x) + FT(w) * FT(W(rng)), FT(y) + FT(h) * FT(W(rng)));
+      for (const auto& p : points) {
+        const FT e = value(p.first, p.second);
+        if (!(FT(v.inf()) <= e && e <= FT(v.sup()))) ++misses;
+      }
+      const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
+      const CI X(x0), Y(y0), dx = CI(b.x.inf(), b.x.sup()) - X, dy = CI(b.y.inf(), b.y.sup()) - Y;
+      const CI A = fi[0], B = fi[1], C = fi[2], D = fi[3], E = fi[4], F = fi[5];
+      const CI taylor = A * X * X + B * X * Y + C * Y * Y + D * X + E * Y + F +
+                        (2 * A * X + B * Y + D) * dx + (B * X + 2 * C * Y + E) * dy +
+                        A * CGAL::square(dx) + B * dx * dy + C * CGAL::square(dy);
+      // (up to rounding: the two sum the same terms in different orders)
+      const double slack = 1e-13 * (std::abs(taylor.inf()) + std::abs(taylor.sup()));
+      if (v.sup() - v.inf() > (taylor.sup() - taylor.inf()) + slack) ++wider;
+    }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(wider, 0);
+}
+
 // internal::to_interval of a Gmpq (without MPFR) against CGAL's (MPFR, correctly rounded):
 // both enclose q exactly, in every rounding mode, with the same width (a point exactly when q
 // is a double, else one ulp), on doubles, thirds, sevenths of huge and tiny numbers, and

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -43,17 +44,26 @@ Interval_conic interval_conic(const Coefficients& f) {
 
 /// The conic f over a box, in interval arithmetic, expanded around the box centre (x0, y0) so
 /// that the large terms of a small box do not cancel badly:
-/// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2.
+/// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2, where |dx| <= hx and |dy| <= hy:
+/// the terms odd in dx or dy lie in [-r, r], r = |f_x| hx + |f_y| hy + |b| hx hy, and
+/// dx^2, dy^2 in [0, hx^2], [0, hy^2] (as tight as the interval products, with fewer of them).
 inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
   typedef Fast_interval I;
-  const Upward_rounding upward;
+  const Upward_rounding upward; // so every double below rounds up: an upper bound
   const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
-  const I X(x0), Y(y0), dx = fast(b.x) - X, dy = fast(b.y) - Y;
+  const double hx = (std::max)(x0 - b.x.inf(), b.x.sup() - x0),
+               hy = (std::max)(y0 - b.y.inf(), b.y.sup() - y0);
+  const I X(x0), Y(y0);
   const I A = fast(f[0]), B = fast(f[1]), C = fast(f[2]), D = fast(f[3]), E = fast(f[4]),
           F = fast(f[5]);
-  const I value = A * X * X + B * X * Y + C * Y * Y + D * X + E * Y + F;
-  const I fx = 2 * A * X + B * Y + D, fy = B * X + 2 * C * Y + E;
-  return safe(value + fx * dx + fy * dy + A * square(dx) + B * dx * dy + C * square(dy));
+  const I AX = A * X, BY = B * Y, CY = C * Y;
+  const I P = AX + BY + D, Q = CY + E; // value = P x0 + Q y0 + F
+  const I value = P * X + Q * Y + F;
+  const I fx = P + AX, fy = B * X + CY + Q;
+  auto magnitude = [](const I& v) { return (std::max)(-v.inf(), v.sup()); };
+  const double r = magnitude(fx) * hx + magnitude(fy) * hy + magnitude(B) * (hx * hy);
+  if (!(r <= std::numeric_limits<double>::max())) return Interval::largest(); // unbounded, NaN
+  return safe(value + I(-r, r) + A * I(0, hx * hx) + C * I(0, hy * hy));
 }
 
 /*!
