@@ -9,10 +9,13 @@
 #include <CGAL/Arr_observer.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
 
+#include <boost/functional/hash.hpp>
+
 #include <chrono>
 #include <deque>
 #include <map>
 #include <set>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -414,41 +417,36 @@ private:
     for (auto it = g->inner_ccbs_begin(); it != g->inner_ccbs_end(); ++it) ccb(*it);
   }
 
-  // d_a^2 - d_u^2. An insertion asks for the same few bisectors at every edge and vertex it
-  // looks at, and for those of neighbouring sites again in the next insertions: they are kept
-  // for good, those of the site being inserted apart until the insertion succeeds.
+  // d_a^2 - d_u^2, for a later site a than u (a.index > u). An insertion asks for the same
+  // few bisectors at every edge and vertex it looks at, and for those of neighbouring sites
+  // again in the next insertions: they are kept for good, those of the site being inserted
+  // apart until the insertion succeeds.
   const Bisector& bisector(const Paraboloid& a, std::size_t u) const {
-    std::map<std::pair<std::size_t, std::size_t>, Bisector>& cache =
-        a.index == this->sites_.size() ? new_bisectors_ : bisectors_;
+    CGAL_precondition(a.index > u);
+    Bisector_cache& cache = a.index == this->sites_.size() ? new_bisectors_ : bisectors_;
     const auto key = std::make_pair(a.index, u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
+    auto paraboloid = [this](std::size_t i) -> const Conic_coefficients& {
+      return i == this->sites_.size() ? new_paraboloid_ : paraboloids_[i];
+    };
     Bisector b;
-    const auto reverse = bisectors_.find(std::make_pair(u, a.index));
-    if (reverse != bisectors_.end()) { // d_a^2 - d_u^2 = -(d_u^2 - d_a^2)
-      for (int i = 0; i < 6; ++i) {
-        b.exact[i] = -reverse->second.exact[i];
-        b.intervals[i] = -reverse->second.intervals[i];
-      }
-    } else {
-      auto paraboloid = [this](std::size_t i) -> const Conic_coefficients& {
-        return i == this->sites_.size() ? new_paraboloid_ : paraboloids_[i];
-      };
-      b.exact = typename Base::Geom_traits::Construct_bisector_coefficients_2()(paraboloid(a.index),
-                                                                                paraboloid(u));
-      b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
-    }
+    b.exact = typename Base::Geom_traits::Construct_bisector_coefficients_2()(paraboloid(a.index),
+                                                                              paraboloid(u));
+    b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
     return cache.emplace(key, std::move(b)).first->second;
   }
 
   // The bisector that the edge of h lies on, if it separates two owners; null for the box
   // sides (segments) and for an edge with one owner on both sides (not left by insert()).
+  // Only its curve counts here, not its sign: the later owner comes first.
   const Bisector* edge_bisector(Halfedge_handle h) const {
     const Face_handle f = h->face(), g = h->twin()->face();
     if (!this->has_owner(f) || !this->has_owner(g) || this->owner(f) == this->owner(g))
       return nullptr;
-    return &bisector(Paraboloid{this->owner(f), this->sites_[this->owner(f)], this->box_},
-                     this->owner(g));
+    const std::size_t a = (std::max)(this->owner(f), this->owner(g)),
+                      u = (std::min)(this->owner(f), this->owner(g));
+    return &bisector(Paraboloid{a, this->sites_[a], this->box_}, u);
   }
 
   // A certified box around the edge of h, given its bisector e (edge_bisector(h)).
@@ -472,18 +470,28 @@ private:
   // d_s^2 - d_owner^2 is positive on the part of the edge's box near its bisector)
   bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h) const {
     if (!this->has_owner(h->face())) return true;
+    const Interval_conic& g = bisector(ps, this->owner(h->face())).intervals;
+    // Certainly nearer at an end, as at the vertices that s takes: no need to look along the
+    // edge (which would halve its box down to the full depth to say so).
+    for (Vertex_handle v : {h->source(), h->target()}) {
+      const auto p = this->backend().to_interval(v->point());
+      if (Anisotropic_Voronoi_2::internal::evaluate(g, Interval_box{p[0], p[1]}).sup() < 0) return true;
+    }
     const Bisector* e = edge_bisector(h);
-    return Anisotropic_Voronoi_2::internal::may_be_negative_on(
-        e ? &e->intervals : nullptr, bisector(ps, this->owner(h->face())).intervals, edge_box(h, e));
+    return Anisotropic_Voronoi_2::internal::may_be_negative_on(e ? &e->intervals : nullptr, g,
+                                                               edge_box(h, e));
   }
 
-  // The rational box a clipping box of doubles stands for, inside the diagram's box.
+  // The rational box a clipping box of doubles stands for, inside the diagram's box, with
+  // a margin: a side through a vertex of u's faces (their extreme points often are) would
+  // put an end of the bisector's part next to a cut there, and tell them apart exactly.
   Box_2 clip_box(const Interval_box& b) const {
     const Box_2& B = this->box_;
-    return Box_2(Point_2((std::max)(typename K::FT(b.x.inf()), B.xmin()),
-                         (std::max)(typename K::FT(b.y.inf()), B.ymin())),
-                 Point_2((std::min)(typename K::FT(b.x.sup()), B.xmax()),
-                         (std::min)(typename K::FT(b.y.sup()), B.ymax())));
+    const double m = (std::max)(b.x.sup() - b.x.inf(), b.y.sup() - b.y.inf()) / 32;
+    return Box_2(Point_2((std::max)(typename K::FT(b.x.inf() - m), B.xmin()),
+                         (std::max)(typename K::FT(b.y.inf() - m), B.ymin())),
+                 Point_2((std::min)(typename K::FT(b.x.sup() + m), B.xmax()),
+                         (std::min)(typename K::FT(b.y.sup() + m), B.ymax())));
   }
 
   // Sign of d_s - d_u at a vertex, u being the owner of a face around it: from the vertex's
@@ -876,7 +884,12 @@ private:
   // site's bisectors are their differences.
   std::vector<Conic_coefficients> paraboloids_;
   Conic_coefficients new_paraboloid_;
-  mutable std::map<std::pair<std::size_t, std::size_t>, Bisector> bisectors_, new_bisectors_;
+  // (hashed: an insertion looks up a few hundred, among all the diagram's; references to
+  // the elements stay valid as it grows)
+  typedef std::unordered_map<std::pair<std::size_t, std::size_t>, Bisector,
+                             boost::hash<std::pair<std::size_t, std::size_t>>>
+      Bisector_cache;
+  mutable Bisector_cache bisectors_, new_bisectors_;
   Split_observer observer_;
   Overlay overlay_ = Overlay::local;
   mutable Statistics stats_; // locate_near() counts too
