@@ -475,7 +475,8 @@ private:
     // edge (which would halve its box down to the full depth to say so).
     for (Vertex_handle v : {h->source(), h->target()}) {
       const auto p = this->backend().to_interval(v->point());
-      if (Anisotropic_Voronoi_2::internal::evaluate(g, Interval_box{p[0], p[1]}).sup() < 0) return true;
+      if (Anisotropic_Voronoi_2::internal::evaluate(g, Interval_box{p[0], p[1]}).sup() < 0)
+        return true;
     }
     const Bisector* e = edge_bisector(h);
     return Anisotropic_Voronoi_2::internal::may_be_negative_on(e ? &e->intervals : nullptr, g,

@@ -136,7 +136,8 @@ public:
         return false;
       if (c1.is_vertical() || c1.y().same_as(c2.y())) return true;
       // Distinct supports agree along a whole arc only on a common component.
-      if (!internal::bisector_conic::is_zero(internal::bisector_conic::resultant_y(*c1.support(), *c2.support())))
+      if (!internal::bisector_conic::is_zero(
+              internal::bisector_conic::resultant_y(*c1.support(), *c2.support())))
         return false;
       const Algebraic_x q(internal::bisector_conic::rational_between(c1.left().x(), c1.right().x()));
       return internal::bisector_conic::compare_y(c1.y(), c2.y(), q) == EQUAL;
@@ -437,23 +438,25 @@ private:
   // contains the mirror, and so do other bisectors and segments. (Irrational lines are
   // conjugate: a conic sharing one shares both, and is the same conic.)
   static std::vector<std::shared_ptr<const Conic_2>> rational_lines(const Conic_2& f) {
+    using internal::bisector_conic::is_negative;
+    using internal::bisector_conic::is_zero;
     const Polynomial_1& d = f.disc();
     Integer D[3] = {Integer(0), Integer(0), Integer(0)};
-    if (!internal::bisector_conic::is_zero(d))
+    if (!is_zero(d))
       for (int i = 0; i <= d.degree(); ++i) D[i] = d[i];
-    if (internal::bisector_conic::is_negative(D[0]) || internal::bisector_conic::is_negative(D[2]) || D[1] * D[1] != 4 * D[0] * D[2] ||
+    if (is_negative(D[0]) || is_negative(D[2]) || D[1] * D[1] != 4 * D[0] * D[2] ||
         !mpz_perfect_square_p(D[0].mpz()) || !mpz_perfect_square_p(D[2].mpz()))
       return {};
     Integer p, q;
     mpz_sqrt(p.mpz(), D[2].mpz());
     mpz_sqrt(q.mpz(), D[0].mpz());
-    if (internal::bisector_conic::is_zero(p) ? false : internal::bisector_conic::is_negative(D[1])) q = -q; // 2 p q = D1
+    if (is_zero(p) ? false : is_negative(D[1])) q = -q; // 2 p q = D1
     const std::array<Integer, 6>& k = f.coefficients(); // b = k[1], c = k[2], e = k[4]
     std::vector<std::shared_ptr<const Conic_2>> r;
     for (int s : {1, -1}) {
       r.push_back(std::make_shared<const Conic_2>(std::array<Integer, 6>{
           {Integer(0), Integer(0), Integer(0), k[1] - s * p, 2 * k[2], k[4] - s * q}}));
-      if (internal::bisector_conic::is_zero(p) && internal::bisector_conic::is_zero(q)) break;
+      if (is_zero(p) && is_zero(q)) break;
     }
     return r;
   }
@@ -501,7 +504,7 @@ private:
     if (f->degree_in_y() == 1 && f->y1().degree() == 1) {
       // (b x + e) y + y0(x): a vertical line x = -e/b is a component iff y0 vanishes there.
       const Rational pole(-f->y1()[0], f->y1()[1]);
-      if (internal::bisector_conic::is_zero(evaluate(f->y0(), pole))) {
+      if (is_zero(evaluate(f->y0(), pole))) {
         const std::array<Integer, 6>& k = f->coefficients();
         vertical_at(Algebraic_x(pole), std::make_shared<const Conic_2>(std::array<Integer, 6>{
                                            {Integer(0), Integer(0), Integer(0), k[1], Integer(0), k[4]}}));
@@ -530,7 +533,7 @@ private:
         if (cmp(r.first, x0) == LARGER && cmp(r.first, x1) == SMALLER) to.push_back(r.first);
     };
     auto roots_of = [&](const Polynomial_1& p) {
-      return internal::bisector_conic::is_zero(p) ? std::vector<std::pair<Algebraic_x, int>>() : real_roots(p, x0, x1);
+      return is_zero(p) ? std::vector<std::pair<Algebraic_x, int>>() : real_roots(p, x0, x1);
     };
     // Intervals over the x-range first: most boxes meet no vertical tangent and only some of
     // their sides, and then these need no exact polynomial.
@@ -566,7 +569,7 @@ private:
     const Y_formula bottom(cv.ymin()), top(cv.ymax());
     std::vector<int> branches;
     if (!two) branches = {0};
-    else if (disc_may_vanish && internal::bisector_conic::is_zero(g->disc())) branches = {1}; // a double line: one branch
+    else if (disc_may_vanish && is_zero(g->disc())) branches = {1}; // a double line: one branch
     else branches = {1, -1};
     // Points where both branches meet are shared by their arcs.
     std::vector<std::pair<Algebraic_x, Point_2>> meeting;
@@ -614,7 +617,7 @@ private:
     }
     // Isolated points: double roots of a discriminant negative on both sides.
     for (const auto& r : disc_roots)
-      if (r.second == 2 && internal::bisector_conic::is_negative(g->disc().lcoeff())) {
+      if (r.second == 2 && is_negative(g->disc().lcoeff())) {
         const Y_formula y(g, 1);
         if (cmp_y(y, bottom, r.first) != SMALLER && cmp_y(y, top, r.first) != LARGER)
           *oi++ = Make_x_monotone_result(Point_2(r.first, y));
