@@ -484,8 +484,9 @@ private:
   }
 
   // The rational box a clipping box of doubles stands for, inside the diagram's box, with
-  // a margin: a side through a vertex of u's faces (their extreme points often are) would
-  // put an end of the bisector's part next to a cut there, and tell them apart exactly.
+  // a margin: a side through a vertex of u's faces (their extreme points often are vertices)
+  // would put an end of the bisector's part next to a cut there, which only an exact
+  // resultant tells apart.
   Box_2 clip_box(const Interval_box& b) const {
     const Box_2& B = this->box_;
     const double m = (std::max)(b.x.sup() - b.x.inf(), b.y.sup() - b.y.inf()) / 32;
