@@ -215,6 +215,17 @@ TEST(Termination, InputAngleConditionMatchesDoubleAngles) {
 // The search of the loose diagram asks whether g < 0 somewhere on a curve inside a box.
 // On the unit circle near (0.7, 0.7), x + y >= 1.4 in the box [0.6, 0.8]^2 although the
 // box has corners where x + y = 1.2: only the curve's part of the box counts.
+// A conic with random rational coefficients, and its exact value at (X, Y).
+std::array<FT, 6> random_conic(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-10, 10);
+  std::array<FT, 6> f;
+  for (FT& c : f) c = FT(U(rng)) / 3;
+  return f;
+}
+FT conic_value(const std::array<FT, 6>& f, const FT& X, const FT& Y) {
+  return f[0] * X * X + f[1] * X * Y + f[2] * Y * Y + f[3] * X + f[4] * Y + f[5];
+}
+
 // The filters compute in Interval_nt<false> under an Upward_rounding: their enclosures must
 // hold in whatever rounding mode the caller left, and that mode must come back.
 TEST(ArcBounds, EnclosuresHoldInEveryRoundingMode) {
@@ -224,11 +235,10 @@ TEST(ArcBounds, EnclosuresHoldInEveryRoundingMode) {
   int misses = 0, changed = 0;
   for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
     for (int k = 0; k < 2000; ++k) {
-      std::array<FT, 6> f;
-      for (FT& c : f) c = FT(U(rng)) / 3;
+      const std::array<FT, 6> f = random_conic(rng);
       const I::Interval_conic fi = I::interval_conic(f);
       const double x = U(rng), y = U(rng);
-      const FT X(x), Y(y), exact = f[0] * X * X + f[1] * X * Y + f[2] * Y * Y + f[3] * X + f[4] * Y + f[5];
+      const FT exact = conic_value(f, FT(x), FT(y));
       CGAL::FPU_set_cw(mode);
       const I::Interval v = I::evaluate(fi, I::Interval_box{I::Interval(x), I::Interval(y)});
       if (CGAL::FPU_get_cw() != mode) ++changed;
@@ -250,22 +260,18 @@ TEST(ArcBounds, EnclosuresOverBoxesHoldAndAreTight) {
   int misses = 0, wider = 0;
   for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
     for (int k = 0; k < 500; ++k) {
-      std::array<FT, 6> f;
-      for (FT& c : f) c = FT(U(rng)) / 3;
+      const std::array<FT, 6> f = random_conic(rng);
       const I::Interval_conic fi = I::interval_conic(f);
       const double x = U(rng), y = U(rng), w = std::ldexp(W(rng), -(k % 30)), h = std::ldexp(W(rng), -(k % 7));
       const I::Interval_box b{I::Interval(x, x + w), I::Interval(y, y + h)};
       CGAL::FPU_set_cw(mode);
       const I::Interval v = I::evaluate(fi, b);
       CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
-      auto value = [&](const FT& X, const FT& Y) {
-        return f[0] * X * X + f[1] * X * Y + f[2] * Y * Y + f[3] * X + f[4] * Y + f[5];
-      };
       std::vector<std::pair<FT, FT>> points = {{FT(x), FT(y)}, {FT(x) + FT(w), FT(y)},
                                                {FT(x), FT(y) + FT(h)}, {FT(x) + FT(w), FT(y) + FT(h)}};
       for (int i = 0; i < 8; ++i) points.emplace_back(FT(x) + FT(w) * FT(W(rng)), FT(y) + FT(h) * FT(W(rng)));
       for (const auto& p : points) {
-        const FT e = value(p.first, p.second);
+        const FT e = conic_value(f, p.first, p.second);
         if (!(FT(v.inf()) <= e && e <= FT(v.sup()))) ++misses;
       }
       const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
