@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -67,6 +68,7 @@ public:
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
     std::size_t local_overlays = 0; ///< bisectors inserted at their cuts (Overlay::local)
     std::size_t zone_overlays = 0;  ///< bisectors inserted by a zone traversal
+    std::size_t pencil_edges = 0; ///< edges whose cuts came from an earlier owner's overlay
     std::size_t faces_merged = 0;   ///< faces given to new sites
     std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
     std::size_t near_walks = 0; ///< locate_near() calls not answered near the faces it started at
@@ -174,6 +176,16 @@ private:
   // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
   typedef std::map<const void*, std::size_t> On_bisector;
 
+  // What the local overlay of an owner u of G found, for the owners after it. On an edge
+  // between faces of u and w, d_s - d_u and d_s - d_w vanish at the same points (the pencil
+  // of s, u, w: d_s - d_w = (d_s - d_u) + (d_u - d_w)), so w's overlay takes its cuts there
+  // from u's instead of intersecting the curves again. An edge is `complete` for u when
+  // every point of it where d_s = d_u is one of its ends, and these ends are `cut` for u.
+  struct Pencil {
+    std::map<const void*, std::size_t> complete;       // both halfedges of an edge -> u
+    std::set<std::pair<const void*, std::size_t>> cut; // (vertex, u)
+  };
+
   // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
   // curves touch (a curve may also dangle in a face without splitting it), and the edges that
   // the bisector of the new site and `owner` is made of, pieces split from them included
@@ -187,6 +199,7 @@ private:
     std::set<Face_handle>* holding = nullptr;  // the faces that held s, and those they split into
     std::set<Face_handle>* touched = nullptr;
     On_bisector* on_bisector = nullptr;
+    Pencil* pencil = nullptr;
     std::size_t owner = 0;
     std::vector<Halfedge_handle> fresh;
     std::set<Vertex_handle> created; // the vertices created since it was last cleared
@@ -221,16 +234,32 @@ private:
       if (on_bisector) record(e, owner);
     }
     void after_split_edge(Halfedge_handle e1, Halfedge_handle e2) override {
+      if (pencil) { // the new vertex is not a cut: a cut inside a complete edge cannot be
+        const auto it = pencil->complete.find(&*e1);
+        if (it != pencil->complete.end()) {
+          pencil->complete[&*e2] = it->second;
+          pencil->complete[&*e2->twin()] = it->second;
+        }
+      }
       if (!on_bisector) return;
       const auto it = on_bisector->find(&*e1);
       if (it != on_bisector->end()) record(e2, it->second);
     }
     void before_remove_edge(Halfedge_handle e) override { forget(e); }
     void after_create_vertex(Vertex_handle v) override { created.insert(v); }
-    void before_remove_vertex(Vertex_handle v) override { created.erase(v); }
-    void before_merge_edge(Halfedge_handle, Halfedge_handle e2,
+    void before_remove_vertex(Vertex_handle v) override {
+      created.erase(v);
+      if (!pencil) return;
+      auto& cut = pencil->cut;
+      const void* p = &*v;
+      cut.erase(cut.lower_bound({p, 0}),
+                cut.upper_bound({p, (std::numeric_limits<std::size_t>::max)()}));
+    }
+    void before_merge_edge(Halfedge_handle e1, Halfedge_handle e2,
                            const typename Base::Arr_curve_2&) override {
       forget(e2); // e1 remains, on the same curve
+      if (pencil) // nor is it complete unless both were
+        for (Halfedge_handle e : {e1, e1->twin()}) pencil->complete.erase(&*e);
     }
     void record(Halfedge_handle e, std::size_t u) {
       (*on_bisector)[&*e] = u;
@@ -238,6 +267,8 @@ private:
       if (u == owner) fresh.push_back(e);
     }
     void forget(Halfedge_handle e) {
+      if (pencil)
+        for (Halfedge_handle h : {e, e->twin()}) pencil->complete.erase(&*h);
       if (!on_bisector) return;
       on_bisector->erase(&*e);
       on_bisector->erase(&*e->twin());
@@ -305,6 +336,7 @@ private:
     }
     std::set<Face_handle> touched;
     On_bisector on_bisector;
+    Pencil pencil;
     const Local_point_location local(*this->arr_, searched, *this->pl_, &stats_.walks);
     {
       struct Watch { // the observer must not keep pointers to these sets if anything throws
@@ -313,12 +345,14 @@ private:
           o.searched = o.holding = nullptr;
           o.touched = nullptr;
           o.on_bisector = nullptr;
+          o.pencil = nullptr;
         }
       } watch{observer_};
       observer_.searched = &searched;
       observer_.holding = &holding;
       observer_.touched = &touched;
       observer_.on_bisector = &on_bisector;
+      observer_.pencil = &pencil;
       for (const auto& ub : around) {
         observer_.owner = ub.first;
         observer_.fresh.clear();
@@ -329,7 +363,10 @@ private:
         for (const auto& part : parts)
           if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
         stats_.bisectors += curves.size();
-        if (overlay_ == Overlay::local && overlay_locally(ps, ub.first, curves, searched)) {
+        // (an isolated point of the clipped bisector is a point of it on no part)
+        Pencil* shared = curves.size() == parts.size() ? &pencil : nullptr;
+        if (overlay_ == Overlay::local &&
+            overlay_locally(ps, ub.first, curves, searched, shared)) {
           ++stats_.local_overlays;
         } else {
           for (const Arr_curve_2& cv : curves)
@@ -570,8 +607,10 @@ private:
   // the cuts, and the pieces inside are inserted between the cut vertices and the points
   // where two parts meet (vertical tangents). Every decision is taken before the first
   // change: false, with the arrangement untouched, when a case is not handled here.
+  // With `pencil`, the cuts on edges that an earlier owner completed are taken from it, and
+  // what this one completes is recorded there.
   bool overlay_locally(const Paraboloid& ps, std::size_t u, const std::vector<Arr_curve_2>& curves,
-                       const std::set<Face_handle>& searched) {
+                       const std::set<Face_handle>& searched, Pencil* pencil) {
     const auto& tr = *this->traits_;
     const auto equal = tr.equal_2_object();
     const auto left_end = tr.construct_min_vertex_2_object();
@@ -588,9 +627,41 @@ private:
     // The edges the bisector may cross: it keeps one sign near the others. One halving is
     // enough: a deeper test cost more than the exact intersections it saved.
     const Bisector& b = bisector(ps, u);
+    std::vector<Cut> cuts;
+    std::vector<std::vector<int>> on_curve(curves.size());
+    // Adds a cut on the part i (false if it contradicts one found before).
+    auto add_cut = [&](const Cut& cut, std::size_t i) {
+      int k = 0;
+      while (k < int(cuts.size()) && !equal(cuts[k].point, cut.point)) ++k;
+      if (k == int(cuts.size())) cuts.push_back(cut);
+      else if (bool(cuts[k].vertex) != bool(cut.vertex) ||
+               (cut.vertex ? *cuts[k].vertex != *cut.vertex
+                           : cuts[k].edge != cut.edge && cuts[k].edge != cut.edge->twin()))
+        return false;
+      if (std::find(on_curve[i].begin(), on_curve[i].end(), k) == on_curve[i].end())
+        on_curve[i].push_back(k);
+      return true;
+    };
     std::vector<Halfedge_handle> crossed;
+    std::vector<Interval_box> part_boxes;
     for (Halfedge_handle h : boundary) {
-      if (ours(h->twin()->face())) return false; // (not left by insert())
+      const Face_handle t = h->twin()->face();
+      if (ours(t)) return false; // (not left by insert())
+      if (pencil && this->has_owner(t) && searched.count(t)) {
+        const auto it = pencil->complete.find(&*h);
+        if (it != pencil->complete.end() && it->second == this->owner(t)) {
+          std::vector<std::pair<Vertex_handle, int>> ends; // the cuts, by part
+          for (Vertex_handle v : {h->source(), h->target()})
+            if (pencil->cut.count({&*v, it->second}))
+              ends.emplace_back(v, part_through(b, curves, v, part_boxes));
+          if (std::none_of(ends.begin(), ends.end(), [](const auto& e) { return e.second < 0; })) {
+            for (const auto& e : ends)
+              if (!add_cut(Cut{e.first->point(), e.first, h}, std::size_t(e.second))) return false;
+            ++stats_.pencil_edges;
+            continue;
+          }
+        }
+      }
       const Bisector* e = edge_bisector(h);
       if (Anisotropic_Voronoi_2::internal::may_vanish_on(e ? &e->intervals : nullptr, b.intervals,
                                                          edge_box(h, e), 1, 3))
@@ -611,8 +682,6 @@ private:
           if (!is_end(curves[i]) || !is_end(curves[j])) return false;
         }
       }
-    std::vector<Cut> cuts;
-    std::vector<std::vector<int>> on_curve(curves.size());
     for (std::size_t i = 0; i < curves.size(); ++i) {
       for (Halfedge_handle h : crossed) {
         Intersections xs;
@@ -623,15 +692,7 @@ private:
           Cut cut{c->first, boost::none, h};
           for (Vertex_handle v : {h->source(), h->target()})
             if (equal(c->first, v->point())) cut.vertex = v;
-          int k = 0;
-          while (k < int(cuts.size()) && !equal(cuts[k].point, cut.point)) ++k;
-          if (k == int(cuts.size())) cuts.push_back(cut);
-          else if (bool(cuts[k].vertex) != bool(cut.vertex) ||
-                   (cut.vertex ? *cuts[k].vertex != *cut.vertex
-                               : cuts[k].edge != h && cuts[k].edge != h->twin()))
-            return false;
-          if (std::find(on_curve[i].begin(), on_curve[i].end(), k) == on_curve[i].end())
-            on_curve[i].push_back(k);
+          if (!add_cut(cut, i)) return false;
         }
       }
     }
@@ -707,6 +768,15 @@ private:
       if (p.inside == 1)
         for (int k : {p.left, p.right})
           if (k >= 0) used[k] = true;
+    if (pencil) { // the edges with no cut inside that stays a point are complete
+      std::set<const void*> partial;
+      for (std::size_t k = 0; k < cuts.size(); ++k)
+        if (!used[k] && !cuts[k].vertex)
+          for (Halfedge_handle h : {cuts[k].edge, cuts[k].edge->twin()}) partial.insert(&*h);
+      for (Halfedge_handle h : boundary)
+        if (!partial.count(&*h))
+          for (Halfedge_handle e : {h, h->twin()}) pencil->complete[&*e] = u;
+    }
     std::vector<Vertex_handle> at(cuts.size());
     std::map<const void*, std::vector<int>> by_edge;
     for (std::size_t k = 0; k < cuts.size(); ++k) {
@@ -763,7 +833,39 @@ private:
     CGAL_postcondition(std::none_of(pieces.begin(), pieces.end(), [&](const Piece& p) {
       return p.inside == 1 && !done[&p - &pieces[0]];
     }));
+    if (pencil)
+      for (std::size_t k = 0; k < cuts.size(); ++k)
+        if (used[k] || cuts[k].vertex) pencil->cut.emplace(&*(used[k] ? at[k] : *cuts[k].vertex), u);
     return true;
+  }
+
+  // The part of the clipped bisector b (x-monotone `curves`) through the vertex v, which lies
+  // on b inside the clipping box: the only part whose box meets v's, or -1 if not certain.
+  // `boxes` keeps the parts' boxes from call to call.
+  int part_through(const Bisector& b, const std::vector<Arr_curve_2>& curves, Vertex_handle v,
+                   std::vector<Interval_box>& boxes) const {
+    if (curves.size() == 1) return 0;
+    const auto& tr = *this->traits_;
+    auto box = [this](const Arr_point_2& p) {
+      const auto i = this->backend().to_interval(p);
+      return Interval_box{i[0], i[1]};
+    };
+    if (boxes.empty())
+      for (const Arr_curve_2& c : curves)
+        boxes.push_back(Anisotropic_Voronoi_2::internal::conic_arc_box(
+            b.exact, b.intervals, box(tr.construct_min_vertex_2_object()(c)),
+            box(tr.construct_max_vertex_2_object()(c)), this->backend().is_vertical(c)));
+    const Interval_box p = box(v->point());
+    int r = -1;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const Interval_box& c = boxes[i];
+      if (c.x.sup() < p.x.inf() || p.x.sup() < c.x.inf() || c.y.sup() < p.y.inf() ||
+          p.y.sup() < c.y.inf())
+        continue;
+      if (r >= 0) return -1;
+      r = int(i);
+    }
+    return r;
   }
 
   // The face that the curve c enters at the vertex v, where it ends (at its left end if
