@@ -19,10 +19,7 @@ Gmpq to_gmpq(const Lazy_exact_nt<ET>& q) { return Gmpq(q.exact()); }
 /// Multiplies the rationals by the lcm of their denominators and divides by the gcd of the
 /// resulting numerators: the same curve always gives the same integers (the arrangement
 /// kernels cache curve analyses by polynomial).
-template <class FT>
-std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<FT, 6>& c) {
-  std::array<Gmpq, 6> q;
-  for (int i = 0; i < 6; ++i) q[i] = to_gmpq(c[i]);
+inline std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<Gmpq, 6>& q) {
   Gmpz l(1), g(0), t;
   for (const Gmpq& x : q) mpz_lcm(l.mpz(), l.mpz(), mpq_denref(x.mpq()));
   std::array<Gmpz, 6> r; // each with its own representation, written in place
@@ -34,6 +31,12 @@ std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<FT, 6>& c) {
   if (g != 0 && g != 1)
     for (Gmpz& x : r) mpz_divexact(x.mpz(), x.mpz(), g.mpz());
   return r;
+}
+
+template <class FT>
+std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<FT, 6>& c) {
+  return primitive_integer_coefficients(std::array<Gmpq, 6>{
+      {to_gmpq(c[0]), to_gmpq(c[1]), to_gmpq(c[2]), to_gmpq(c[3]), to_gmpq(c[4]), to_gmpq(c[5])}});
 }
 
 } // namespace internal
