@@ -31,9 +31,9 @@ namespace CGAL {
  * that the face f of s's paraboloid below the current surface meets, by a search across
  * shared edges that crosses an edge only if s may be nearer than the edge's owners somewhere
  * on it; overlay f with G by inserting, for each owner u of G, the pieces of the bisector of
- * s and u (clipped to a box around u's faces in G) that lie inside u's faces; give f to s
- * and remove the edges and vertices that became redundant. The search and the clipping boxes
- * are decided with certified intervals; every decision that shapes the diagram is exact.
+ * s and u (clipped to the vertical slab of u's faces in G) that lie inside u's faces; give f
+ * to s and remove the edges and vertices that became redundant. The search and the clipping
+ * slabs are decided with certified intervals; every decision that shapes the diagram is exact.
  *
  * The queries are those of `Anisotropic_Voronoi_2::Voronoi_diagram_base_2`, as for the true
  * diagram `CGAL::Anisotropic_voronoi_diagram_2`, of which a loose diagram can be a copy.
@@ -111,9 +111,9 @@ public:
    * other faces. It hands the bisector to `zone` in the cases it does not handle: the
    * bisector overlaps an edge of these faces, or is a closed curve that meets no edge (a
    * small ellipse inside a face), or is a pair of lines that cross inside the box.
-   * `zone` inserts the whole clipped bisector with CGAL::insert(), a zone traversal through
-   * every face it crosses, and then removes its pieces inside faces of other owners. Both
-   * give the same diagram; `zone` alone is there to cross-check.
+   * `zone` inserts the bisector clipped to a box around u's faces in G with CGAL::insert(),
+   * a zone traversal through every face it crosses, and then removes its pieces inside faces
+   * of other owners. Both give the same diagram; `zone` alone is there to cross-check.
    */
   enum class Overlay { local, zone };
   void set_overlay(Overlay o) { overlay_ = o; }
@@ -356,23 +356,23 @@ private:
       for (const auto& ub : around) {
         observer_.owner = ub.first;
         observer_.fresh.clear();
-        std::vector<typename Backend::Curve_or_point> parts;
-        this->backend().clip_to_box(bisector(ps, ub.first).exact, clip_box(ub.second),
-                                    std::back_inserter(parts));
+        const Bisector& b = bisector(ps, ub.first);
+        bool isolated_points = false, done = false;
         std::vector<Arr_curve_2> curves;
-        for (const auto& part : parts)
-          if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
-        stats_.bisectors += curves.size();
-        // (an isolated point of the clipped bisector is a point of it on no part)
-        Pencil* shared = curves.size() == parts.size() ? &pencil : nullptr;
-        if (overlay_ == Overlay::local &&
-            overlay_locally(ps, ub.first, curves, searched, shared)) {
+        if (overlay_ == Overlay::local) {
+          // (an isolated point of the clipped bisector is a point of it on no part)
+          curves = clipped(b, clip_box(ub.second, true), isolated_points);
+          done = overlay_locally(ps, ub.first, curves, searched, isolated_points ? nullptr : &pencil);
+        }
+        if (done) {
           ++stats_.local_overlays;
         } else {
+          curves = clipped(b, clip_box(ub.second, false), isolated_points);
           for (const Arr_curve_2& cv : curves)
             CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), cv, local);
           ++stats_.zone_overlays;
         }
+        stats_.bisectors += curves.size();
         // Its pieces inside faces of other owners are redundant (d_s - d_w keeps one sign
         // across them, w's own bisector with s splits w's faces): removed now, the bisectors
         // inserted next do not meet them.
@@ -520,17 +520,32 @@ private:
                                                                edge_box(h, e));
   }
 
+  // The x-monotone parts of the bisector b in the box c; `isolated_points` tells whether
+  // it also has points on none of them there.
+  std::vector<Arr_curve_2> clipped(const Bisector& b, const Box_2& c, bool& isolated_points) const {
+    std::vector<typename Backend::Curve_or_point> parts;
+    this->backend().clip_to_box(b.exact, c, std::back_inserter(parts));
+    std::vector<Arr_curve_2> curves;
+    for (const auto& part : parts)
+      if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
+    isolated_points = curves.size() < parts.size();
+    return curves;
+  }
+
   // The rational box a clipping box of doubles stands for, inside the diagram's box, with
   // a margin: a side through a vertex of u's faces (their extreme points often are vertices)
   // would put an end of the bisector's part next to a cut there, which only an exact
-  // resultant tells apart.
-  Box_2 clip_box(const Interval_box& b) const {
+  // resultant tells apart. With `slab`, the box spans the diagram's box vertically: a
+  // bisector that is not steep leaves it at its vertical sides, where an x-monotone part
+  // ends at a rational x, without the roots that a horizontal side costs (a zone traversal
+  // takes the smaller box, which fewer faces meet).
+  Box_2 clip_box(const Interval_box& b, bool slab) const {
     const Box_2& B = this->box_;
     const double m = (std::max)(b.x.sup() - b.x.inf(), b.y.sup() - b.y.inf()) / 32;
     return Box_2(Point_2((std::max)(typename K::FT(b.x.inf() - m), B.xmin()),
-                         (std::max)(typename K::FT(b.y.inf() - m), B.ymin())),
+                         slab ? B.ymin() : (std::max)(typename K::FT(b.y.inf() - m), B.ymin())),
                  Point_2((std::min)(typename K::FT(b.x.sup() + m), B.xmax()),
-                         (std::min)(typename K::FT(b.y.sup() + m), B.ymax())));
+                         slab ? B.ymax() : (std::min)(typename K::FT(b.y.sup() + m), B.ymax())));
   }
 
   // Sign of d_s - d_u at a vertex, u being the owner of a face around it: from the vertex's
@@ -729,7 +744,7 @@ private:
         p.inside = ours(*f);
       }
     // Pieces that meet at an end of their parts lie in one face. A part's end where no other
-    // part meets it is on the clipping box (or on the box of the diagram), outside the
+    // part meets it is on the clipping slab (or on the box of the diagram), outside the
     // closure of u's faces unless it is a cut: its piece is outside.
     auto meets = [&](const Piece& p, const Piece& q, bool p_left) {
       const Arr_point_2& e = p_left ? left_end(p.curve) : right_end(p.curve);
@@ -840,7 +855,7 @@ private:
   }
 
   // The part of the clipped bisector b (x-monotone `curves`) through the vertex v, which lies
-  // on b inside the clipping box: the only part whose box meets v's, or -1 if not certain.
+  // on b inside the clipping slab: the only part whose box meets v's, or -1 if not certain.
   // `boxes` keeps the parts' boxes from call to call.
   int part_through(const Bisector& b, const std::vector<Arr_curve_2>& curves, Vertex_handle v,
                    std::vector<Interval_box>& boxes) const {
