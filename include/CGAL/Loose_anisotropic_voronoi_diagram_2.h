@@ -11,9 +11,9 @@
 
 #include <boost/functional/hash.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
-#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -174,7 +174,7 @@ private:
   };
 
   // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
-  typedef std::map<const void*, std::size_t> On_bisector;
+  typedef std::unordered_map<const void*, std::size_t> On_bisector;
 
   // What the local overlay of an owner u of G found, for the owners after it. On an edge
   // between faces of u and w, d_s - d_u and d_s - d_w vanish at the same points (the pencil
@@ -182,8 +182,12 @@ private:
   // from u's instead of intersecting the curves again. An edge is `complete` for u when
   // every point of it where d_s = d_u is one of its ends, and these ends are `cut` for u.
   struct Pencil {
-    std::map<const void*, std::size_t> complete;       // both halfedges of an edge -> u
-    std::set<std::pair<const void*, std::size_t>> cut; // (vertex, u)
+    std::unordered_map<const void*, std::size_t> complete; // both halfedges of an edge -> u
+    std::unordered_multimap<const void*, std::size_t> cut;  // vertex -> u
+    bool is_cut(Vertex_handle v, std::size_t u) const {
+      const auto r = cut.equal_range(&*v);
+      return std::any_of(r.first, r.second, [u](const auto& c) { return c.second == u; });
+    }
   };
 
   // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
@@ -250,10 +254,7 @@ private:
     void before_remove_vertex(Vertex_handle v) override {
       created.erase(v);
       if (!pencil) return;
-      auto& cut = pencil->cut;
-      const void* p = &*v;
-      cut.erase(cut.lower_bound({p, 0}),
-                cut.upper_bound({p, (std::numeric_limits<std::size_t>::max)()}));
+      pencil->cut.erase(&*v);
     }
     void before_merge_edge(Halfedge_handle e1, Halfedge_handle e2,
                            const typename Base::Arr_curve_2&) override {
@@ -662,12 +663,15 @@ private:
     for (Halfedge_handle h : boundary) {
       const Face_handle t = h->twin()->face();
       if (ours(t)) return false; // (not left by insert())
+      // The search left t out of G: d_s > d_u holds on the whole edge (or on the edge it is
+      // a piece of), so the bisector does not meet it.
+      if (!t->is_unbounded() && !searched.count(t)) continue;
       if (pencil && this->has_owner(t) && searched.count(t)) {
         const auto it = pencil->complete.find(&*h);
         if (it != pencil->complete.end() && it->second == this->owner(t)) {
           std::vector<std::pair<Vertex_handle, int>> ends; // the cuts, by part
           for (Vertex_handle v : {h->source(), h->target()})
-            if (pencil->cut.count({&*v, it->second}))
+            if (pencil->is_cut(v, it->second))
               ends.emplace_back(v, part_through(b, curves, v, part_boxes));
           if (std::none_of(ends.begin(), ends.end(), [](const auto& e) { return e.second < 0; })) {
             for (const auto& e : ends)
@@ -850,7 +854,10 @@ private:
     }));
     if (pencil)
       for (std::size_t k = 0; k < cuts.size(); ++k)
-        if (used[k] || cuts[k].vertex) pencil->cut.emplace(&*(used[k] ? at[k] : *cuts[k].vertex), u);
+        if (used[k] || cuts[k].vertex) {
+          const Vertex_handle v = used[k] ? at[k] : *cuts[k].vertex;
+          if (!pencil->is_cut(v, u)) pencil->cut.emplace(&*v, u);
+        }
     return true;
   }
 
