@@ -182,7 +182,21 @@ public:
   const Polynomial_1& y0() const { return y0_; }
   /// y1^2 - 4 c y0: the branches y = (-y1 +- sqrt(disc)) / 2c exist where it is >= 0.
   const Polynomial_1& disc() const {
-    if (!disc_) disc_ = y1_ * y1_ - Polynomial_1(4 * k_[2]) * y0_;
+    if (!disc_) { // (b^2 - 4ac) x^2 + (2be - 4cd) x + e^2 - 4cf, without polynomial temporaries
+      Integer d0, d1, d2, t;
+      auto combine = [&t](Integer& r, const Integer& p, const Integer& q, unsigned p_shift,
+                          const Integer& u, const Integer& v) { // r = 2^p_shift p q - 4 u v
+        mpz_mul(r.mpz(), p.mpz(), q.mpz());
+        mpz_mul_2exp(r.mpz(), r.mpz(), p_shift);
+        mpz_mul(t.mpz(), u.mpz(), v.mpz());
+        mpz_submul_ui(r.mpz(), t.mpz(), 4);
+      };
+      const std::array<Integer, 6>& k = k_; // a, b, c, d, e, f
+      combine(d2, k[1], k[1], 0, k[0], k[2]);
+      combine(d1, k[1], k[4], 1, k[2], k[3]);
+      combine(d0, k[4], k[4], 0, k[2], k[5]);
+      disc_ = Polynomial_1(d0, d1, d2);
+    }
     return *disc_;
   }
 
