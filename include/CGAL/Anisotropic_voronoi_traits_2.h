@@ -61,9 +61,9 @@ public:
                      Construct_squared_distance_coefficients_2()(v));
     }
     Conic_coefficients operator()(const Conic_coefficients& du, const Conic_coefficients& dv) const {
-      Conic_coefficients c;
-      for (int i = 0; i < 6; ++i) c[i] = du[i] - dv[i];
-      return c;
+      // (made in place: a default FT, then assigned, would be an allocation wasted per entry)
+      return {{du[0] - dv[0], du[1] - dv[1], du[2] - dv[2], du[3] - dv[3], du[4] - dv[4],
+               du[5] - dv[5]}};
     }
   };
 

@@ -68,7 +68,7 @@ public:
     std::size_t bisectors = 0;      ///< bisector curves built and inserted
     std::size_t local_overlays = 0; ///< bisectors inserted at their cuts (Overlay::local)
     std::size_t zone_overlays = 0;  ///< bisectors inserted by a zone traversal
-    std::size_t pencil_edges = 0; ///< edges whose cuts came from an earlier owner's overlay
+    std::size_t pencil_edges = 0;   ///< edges whose cuts came from an earlier owner's overlay
     std::size_t faces_merged = 0;   ///< faces given to new sites
     std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
     std::size_t near_walks = 0; ///< locate_near() calls not answered near the faces it started at
@@ -361,7 +361,7 @@ private:
         bool isolated_points = false, done = false;
         std::vector<Arr_curve_2> curves;
         if (overlay_ == Overlay::local) {
-          // (an isolated point of the clipped bisector is a point of it on no part)
+          // (the pencil needs every point of the clipped bisector on a part: none isolated)
           curves = clipped(b, clip_box(ub.second, true), isolated_points);
           done = overlay_locally(ps, ub.first, curves, searched, isolated_points ? nullptr : &pencil);
         }
@@ -468,9 +468,9 @@ private:
     auto paraboloid = [this](std::size_t i) -> const Conic_coefficients& {
       return i == this->sites_.size() ? new_paraboloid_ : paraboloids_[i];
     };
-    Bisector b;
-    b.exact = typename Base::Geom_traits::Construct_bisector_coefficients_2()(paraboloid(a.index),
-                                                                              paraboloid(u));
+    Bisector b{typename Base::Geom_traits::Construct_bisector_coefficients_2()(paraboloid(a.index),
+                                                                               paraboloid(u)),
+               {}};
     b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
     return cache.emplace(key, std::move(b)).first->second;
   }
