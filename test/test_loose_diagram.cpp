@@ -429,8 +429,8 @@ TEST(Loose, LocalOverlayEqualsZoneOverlay) {
     EXPECT_EQ(sb.local_overlays, 0u);
     EXPECT_EQ(sa.local_overlays + sa.zone_overlays, sb.zone_overlays);
     EXPECT_LE(sa.zone_overlays * 50, sb.zone_overlays) << "the local path gave up too often";
-    // The edges between two owners of G take their cuts from the first owner's overlay: more
-    // than one per bisector here (the local path computes them once per Voronoi vertex).
+    // The edges between two owners of G take their cuts from the first owner's overlay: at
+    // least one per bisector here (so the local path computes each Voronoi vertex once).
     EXPECT_GE(sa.pencil_edges, sa.local_overlays) << "the pencil is rarely used";
     EXPECT_EQ(sb.pencil_edges, 0u);
   }
