@@ -238,7 +238,7 @@ private:
       if (on_bisector) record(e, owner);
     }
     void after_split_edge(Halfedge_handle e1, Halfedge_handle e2) override {
-      if (pencil) { // the new vertex is not a cut: a cut inside a complete edge cannot be
+      if (pencil) { // both pieces stay complete; the new vertex is no cut (none is inside)
         const auto it = pencil->complete.find(&*e1);
         if (it != pencil->complete.end()) {
           pencil->complete[&*e2] = it->second;
@@ -666,7 +666,7 @@ private:
       // The search left t out of G: d_s > d_u holds on the whole edge (or on the edge it is
       // a piece of), so the bisector does not meet it.
       if (!t->is_unbounded() && !searched.count(t)) continue;
-      if (pencil && this->has_owner(t) && searched.count(t)) {
+      if (pencil && this->has_owner(t)) { // (t is in G: the faces out of it were skipped)
         const auto it = pencil->complete.find(&*h);
         if (it != pencil->complete.end() && it->second == this->owner(t)) {
           std::vector<std::pair<Vertex_handle, int>> ends; // the cuts, by part
