@@ -504,7 +504,7 @@ private:
     if (f->degree_in_y() == 1 && f->y1().degree() == 1) {
       // (b x + e) y + y0(x): a vertical line x = -e/b is a component iff y0 vanishes there.
       const Rational pole(-f->y1()[0], f->y1()[1]);
-      if (is_zero(evaluate(f->y0(), pole))) {
+      if (sign_at(f->y0(), pole) == ZERO) {
         const std::array<Integer, 6>& k = f->coefficients();
         vertical_at(Algebraic_x(pole), std::make_shared<const Conic_2>(std::array<Integer, 6>{
                                            {Integer(0), Integer(0), Integer(0), k[1], Integer(0), k[4]}}));

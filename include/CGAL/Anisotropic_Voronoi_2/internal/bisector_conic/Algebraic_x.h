@@ -420,7 +420,7 @@ inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
     const Rational& q = b.rational_value();
     if (q <= Rational(a.interval.inf())) return LARGER;
     if (q >= Rational(a.interval.sup())) return SMALLER;
-    const Sign s = CGAL::sign(evaluate(*pa, q));
+    const Sign s = sign_at(*pa, q);
     return s == ZERO ? EQUAL : s == a.sign_below() ? LARGER : SMALLER;
   }
   if (a.rational && pb) return Comparison_result(-compare(b, a));
@@ -429,7 +429,7 @@ inline Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
         c1(std::min(a.interval.sup(), b.interval.sup()));
     const Polynomial_1 g = a.same_polynomial(b) ? *pa : common_factor(*pa, *pb);
     if (g.degree() > 0) {
-      const Sign s0 = CGAL::sign(evaluate(g, c0)), s1 = CGAL::sign(evaluate(g, c1));
+      const Sign s0 = sign_at(g, c0), s1 = sign_at(g, c1);
       if (s0 != ZERO && s1 != ZERO && s0 != s1) return EQUAL;
     }
   }
@@ -466,12 +466,13 @@ inline Sign sign_at(const Polynomial_1& p, const Algebraic_x& x) {
     if (v.inf() > 0) return POSITIVE;
     if (v.sup() < 0) return NEGATIVE;
   }
-  if (x.rational) return CGAL::sign(evaluate(p, x.rational_value()));
+  if (x.rational) return sign_at(p, x.rational_value());
   if (const Polynomial_1* q = x.certified_polynomial()) {
+    if (*q == p) return ZERO; // x is the root of p that its bracket certifies
     const Polynomial_1 g = common_factor(p, *q);
     if (g.degree() > 0) {
-      const Sign s0 = CGAL::sign(evaluate(g, Rational(x.interval.inf())));
-      if (s0 != ZERO && s0 == -CGAL::sign(evaluate(g, Rational(x.interval.sup())))) return ZERO;
+      const Sign s0 = sign_at(g, Rational(x.interval.inf()));
+      if (s0 != ZERO && s0 == -sign_at(g, Rational(x.interval.sup()))) return ZERO;
     }
   }
   Bisector_conic_filter::count_failure();

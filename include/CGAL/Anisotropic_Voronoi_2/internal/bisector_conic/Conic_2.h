@@ -127,17 +127,29 @@ inline std::vector<Interval> to_ia(const Polynomial_1& p) {
   for (int i = 0; i <= p.degree(); ++i) r.push_back(to_ia(p[i]));
   return r;
 }
-// Horner's rule in integers on p homogenised at x = n/d: the sum of p_i n^i d^(deg-i), over
-// d^deg, canonicalised once (in Rational every step would take two gcds).
-inline Rational evaluate(const Polynomial_1& p, const Rational& x) {
-  if (is_zero(p)) return Rational(0);
+// Horner's rule in integers on p homogenised at x = n/d (d > 0): d^deg p(x), the sum of
+// p_i n^i d^(deg-i), with d^deg in dk (in Rational every step would take two gcds).
+inline Integer homogeneous_value(const Polynomial_1& p, const Rational& x, Integer& dk) {
   const Integer &n = x.numerator(), &d = x.denominator();
-  Integer r = p[p.degree()], dk(1);
+  Integer r = p[p.degree()];
+  dk = 1;
   for (int i = p.degree() - 1; i >= 0; --i) {
     dk *= d;
     r = r * n + p[i] * dk;
   }
+  return r;
+}
+inline Rational evaluate(const Polynomial_1& p, const Rational& x) {
+  if (is_zero(p)) return Rational(0);
+  Integer dk;
+  const Integer r = homogeneous_value(p, x, dk);
   return Rational(r, dk);
+}
+/// The sign of p(x), without canonicalising the rational p(x).
+inline Sign sign_at(const Polynomial_1& p, const Rational& x) {
+  if (is_zero(p)) return ZERO;
+  Integer dk;
+  return CGAL::sign(homogeneous_value(p, x, dk));
 }
 
 /*!
