@@ -88,7 +88,7 @@ public:
       if (cv.is_vertical()) {
         on_side = compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL;
       } else {
-        const Algebraic_x q(internal::bisector_conic::rational_between(cv.left().x(), cv.right().x()));
+        const Algebraic_x q = internal::bisector_conic::x_between(cv.left().x(), cv.right().x());
         on_side = compare_y(cv.y(), Y_formula(y0), q) == EQUAL ||
                   compare_y(cv.y(), Y_formula(y1), q) == EQUAL;
       }
@@ -111,9 +111,7 @@ public:
   /// rational y on vertical segments).
   Point_2 interior_point(const X_monotone_curve_2& cv) const {
     if (!cv.is_vertical())
-      return Point_2(Algebraic_x(internal::bisector_conic::rational_between(cv.left().x(),
-                                                                           cv.right().x())),
-                     cv.y());
+      return Point_2(internal::bisector_conic::x_between(cv.left().x(), cv.right().x()), cv.y());
     const Algebraic_x& x = cv.left().x();
     const Y_formula &lo = cv.left().y(), &hi = cv.right().y();
     Rational a(cv.left().y_interval().inf()), b(cv.right().y_interval().sup());
@@ -149,8 +147,8 @@ public:
     const Y_formula on_line(line, 0);
     const auto r = internal::bisector_conic::resultant_y(*cv.support(), *line);
     if (internal::bisector_conic::is_zero(r)) // the line is a component of the support
-      return compare_y(cv.y(), on_line, Algebraic_x(internal::bisector_conic::rational_between(
-                                            cv.left().x(), cv.right().x()))) == EQUAL;
+      return compare_y(cv.y(), on_line,
+                       internal::bisector_conic::x_between(cv.left().x(), cv.right().x())) == EQUAL;
     for (const auto& x : internal::bisector_conic::real_roots(r, cv.left().x(), cv.right().x()))
       if (compare(cv.left().x(), x.first) == SMALLER && compare(x.first, cv.right().x()) == SMALLER &&
           compare_y(cv.y(), on_line, x.first) == EQUAL)

@@ -139,7 +139,7 @@ public:
       if (!internal::bisector_conic::is_zero(
               internal::bisector_conic::resultant_y(*c1.support(), *c2.support())))
         return false;
-      const Algebraic_x q(internal::bisector_conic::rational_between(c1.left().x(), c1.right().x()));
+      const Algebraic_x q = internal::bisector_conic::x_between(c1.left().x(), c1.right().x());
       return internal::bisector_conic::compare_y(c1.y(), c2.y(), q) == EQUAL;
     }
   };
@@ -278,8 +278,8 @@ private:
         if (right && to_p == LARGER && cmp(r.first, limit) == SMALLER) { limit = r.first; break; }
         if (!right && to_p == SMALLER && cmp(r.first, limit) == LARGER) limit = r.first;
       }
-    const Algebraic_x q(right ? internal::bisector_conic::rational_between(p.x(), limit)
-                              : internal::bisector_conic::rational_between(limit, p.x()));
+    const Algebraic_x q = right ? internal::bisector_conic::x_between(p.x(), limit)
+                                : internal::bisector_conic::x_between(limit, p.x());
     return cmp_y(c1.y(), c2.y(), q);
   }
 
@@ -606,7 +606,7 @@ private:
                xs.end());
       boost::optional<Point_2> previous; // the right end of the last arc, shared by the next
       for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-        const Algebraic_x q(rational_between(xs[i], xs[i + 1]));
+        const Algebraic_x q = x_between(xs[i], xs[i + 1]);
         if (two && disc_sign(q) != (branches.size() == 1 ? ZERO : POSITIVE)) continue;
         if (cmp_y(y, bottom, q) == SMALLER || cmp_y(y, top, q) == LARGER) { previous = boost::none; continue; }
         const Point_2 l = previous && cmp(previous->x(), xs[i]) == EQUAL ? *previous : point_at(xs[i], y);

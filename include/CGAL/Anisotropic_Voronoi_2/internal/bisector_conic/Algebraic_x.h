@@ -87,21 +87,24 @@ public:
   Interval interval;
   bool rational; // a rational number, held exactly
 
-  Algebraic_x() : interval(0), rational(true), rational_(0) {}
+  Algebraic_x() : interval(0), rational(true), rational_(zero_rational()) {}
   explicit Algebraic_x(const Rational& q) : interval(to_ia(q)), rational(true), rational_(q) {}
-  explicit Algebraic_x(const Algebraic_real& a) : rational(a.low() == a.high()), real_(a) {
+  /// A double, exactly (its own enclosure).
+  explicit Algebraic_x(double d) : interval(d), rational(true), rational_(d) {}
+  explicit Algebraic_x(const Algebraic_real& a)
+    : rational(a.low() == a.high()), rational_(zero_rational()), real_(a) {
     if (rational) rational_ = a.low();
     interval = rational ? to_ia(a.low()) : enclose(a);
   }
   /// The root of p in [a, b]; pre: sign(p(a)) = s_a = -sign(p(b)) != 0, and p' != 0 on [a, b].
   Algebraic_x(std::shared_ptr<const Polynomial_1> p, double a, double b, Sign s_a)
-    : interval(a, b), rational(false),
+    : interval(a, b), rational(false), rational_(zero_rational()),
       root_(std::make_shared<const Root>(
           Root{std::move(p), nullptr, nullptr, s_a, boost::none, boost::none})) {}
   /// The same, for p = resultant_y(*f, *g), computed only if asked for.
   Algebraic_x(std::shared_ptr<const Conic_2> f, std::shared_ptr<const Conic_2> g, double a,
               double b, Sign s_a)
-    : interval(a, b), rational(false),
+    : interval(a, b), rational(false), rational_(zero_rational()),
       root_(std::make_shared<const Root>(
           Root{nullptr, std::move(f), std::move(g), s_a, boost::none, boost::none})) {}
 
@@ -440,12 +443,12 @@ inline Comparison_result compare(const Algebraic_x& a, const Rational& q) {
   return compare(a, Algebraic_x(q));
 }
 
-/// A rational strictly between a < b.
-inline Rational rational_between(const Algebraic_x& a, const Algebraic_x& b) {
+/// A rational x strictly between a < b.
+inline Algebraic_x x_between(const Algebraic_x& a, const Algebraic_x& b) {
   CGAL_precondition(compare(a, b) == SMALLER);
   if (a.interval.sup() < b.interval.inf()) { // a short dyadic in the gap
     const double m = 0.5 * a.interval.sup() + 0.5 * b.interval.inf();
-    if (m > a.interval.sup() && m < b.interval.inf()) return Rational(m);
+    if (m > a.interval.sup() && m < b.interval.inf()) return Algebraic_x(m);
   }
   // The kernel's Bound_between needs MPFI; refining the isolating intervals is enough.
   const Algebraic_real &x = a.exact(), &y = b.exact();
@@ -453,7 +456,7 @@ inline Rational rational_between(const Algebraic_x& a, const Algebraic_x& b) {
     if (x.high() - x.low() > y.high() - y.low()) x.refine();
     else y.refine();
   }
-  return (x.high() + y.low()) / 2;
+  return Algebraic_x((x.high() + y.low()) / 2);
 }
 
 /// Exact sign of p at x, interval first. At a certified root of q, p vanishes iff

@@ -27,6 +27,12 @@ namespace bisector_conic {
 
 typedef Gmpz Integer;
 typedef Gmpq Rational;
+/// One zero for the members that hold a rational in some representations only: copies share
+/// its representation, where each default Gmpq would allocate one.
+inline const Rational& zero_rational() {
+  static const Rational z(0);
+  return z;
+}
 typedef CGAL::Polynomial<Integer> Polynomial_1; // in x
 typedef Interval_nt<> Interval;
 

@@ -19,10 +19,10 @@ namespace bisector_conic {
  */
 class Y_formula {
 public:
-  Y_formula() : value_(0), interval_(0) {}
+  Y_formula() : value_(zero_rational()), interval_(0) {}
   explicit Y_formula(const Rational& y) : value_(y), interval_(to_ia(y)) {}
   Y_formula(std::shared_ptr<const Conic_2> conic, int branch)
-    : conic_(std::move(conic)), branch_(branch) {
+    : conic_(std::move(conic)), branch_(branch), value_(zero_rational()) {
     CGAL_precondition(conic_->degree_in_y() == 2 ? (branch_ == 1 || branch_ == -1)
                                                  : conic_->degree_in_y() == 1 && branch_ == 0);
   }
