@@ -90,7 +90,7 @@ public:
     this->sites_ = d.sites();
     for (std::size_t i = 0; i < this->sites_.size(); ++i) {
       taken_.emplace(this->sites_[i].point, i);
-      paraboloids_.push_back(squared_distance(this->sites_[i]));
+      squared_distances_.push_back(squared_distance(this->sites_[i]));
     }
     attach();
     for (std::size_t i = 0; i < this->sites_.size(); ++i)
@@ -168,9 +168,17 @@ private:
       Local_point_location;
   typedef typename Base::Geom_traits::Conic_coefficients Conic_coefficients;
   typedef Anisotropic_Voronoi_2::internal::Interval_conic Interval_conic;
-  struct Bisector { // d_a^2 - d_u^2, exactly and in intervals
+  // A site's polynomial d^2 (its paraboloid), exactly and in intervals.
+  struct Squared_distance {
     Conic_coefficients exact;
     Interval_conic intervals;
+  };
+  // d_a^2 - d_u^2: in intervals (the difference of theirs, so that a bisector the filters
+  // decide needs no rationals), and exactly on first use.
+  struct Bisector {
+    std::size_t a, u;
+    Interval_conic intervals;
+    mutable boost::optional<Conic_coefficients> exact_;
   };
 
   // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
@@ -287,7 +295,7 @@ private:
     this->check_new_site(s, n, taken_);
     new_bisectors_.clear();
     observer_.created.clear();
-    new_paraboloid_ = squared_distance(s);
+    new_squared_distance_ = squared_distance(s);
     const Paraboloid ps{n, s, this->box_};
 
     typedef std::chrono::steady_clock Clock;
@@ -422,7 +430,7 @@ private:
     stats_.merge_seconds += lap(t);
 
     this->sites_.push_back(s);
-    paraboloids_.push_back(new_paraboloid_);
+    squared_distances_.push_back(new_squared_distance_);
     taken_.emplace(s.point, n);
     bisectors_.insert(new_bisectors_.begin(), new_bisectors_.end()); // now of a site
     new_bisectors_.clear();
@@ -465,14 +473,23 @@ private:
     const auto key = std::make_pair(a.index, u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    auto paraboloid = [this](std::size_t i) -> const Conic_coefficients& {
-      return i == this->sites_.size() ? new_paraboloid_ : paraboloids_[i];
-    };
-    Bisector b{typename Base::Geom_traits::Construct_bisector_coefficients_2()(paraboloid(a.index),
-                                                                               paraboloid(u)),
-               {}};
-    b.intervals = Anisotropic_Voronoi_2::internal::interval_conic(b.exact);
+    const Interval_conic &da = squared_distance_of(a.index).intervals,
+                         &du = squared_distance_of(u).intervals;
+    Bisector b{a.index, u, {}, boost::none};
+    for (int i = 0; i < 6; ++i) b.intervals[i] = da[i] - du[i];
     return cache.emplace(key, std::move(b)).first->second;
+  }
+
+  const Conic_coefficients& exact(const Bisector& b) const {
+    if (!b.exact_)
+      b.exact_ = typename Base::Geom_traits::Construct_bisector_coefficients_2()(
+          squared_distance_of(b.a).exact, squared_distance_of(b.u).exact);
+    return *b.exact_;
+  }
+
+  // Of site i, or of the site being inserted (i = number of sites).
+  const Squared_distance& squared_distance_of(std::size_t i) const {
+    return i == this->sites_.size() ? new_squared_distance_ : squared_distances_[i];
   }
 
   // The bisector that the edge of h lies on, if it separates two owners; null for the box
@@ -500,7 +517,7 @@ private:
               Interval(interval(B.ymin()).inf(), interval(B.ymax()).sup())};
     }
     if (!e) return a.join(b);
-    return Anisotropic_Voronoi_2::internal::conic_arc_box(e->exact, e->intervals, a, b,
+    return Anisotropic_Voronoi_2::internal::conic_arc_box(exact(*e), e->intervals, a, b,
                                                           this->backend().is_vertical(h->curve()));
   }
 
@@ -525,7 +542,7 @@ private:
   // it also has points on none of them there.
   std::vector<Arr_curve_2> clipped(const Bisector& b, const Box_2& c, bool& isolated_points) const {
     std::vector<typename Backend::Curve_or_point> parts;
-    this->backend().clip_to_box(b.exact, c, std::back_inserter(parts));
+    this->backend().clip_to_box(exact(b), c, std::back_inserter(parts));
     std::vector<Arr_curve_2> curves;
     for (const auto& part : parts)
       if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
@@ -563,7 +580,7 @@ private:
     if (r.inf() > 0) sg = POSITIVE;
     else if (r.sup() < 0) sg = NEGATIVE;
     else if (filter_only) return ZERO;
-    else sg = this->backend().sign_at(f.exact, v->point());
+    else sg = this->backend().sign_at(exact(f), v->point());
     cache.emplace(key, sg);
     return sg;
   }
@@ -875,7 +892,7 @@ private:
     if (boxes.empty())
       for (const Arr_curve_2& c : curves)
         boxes.push_back(Anisotropic_Voronoi_2::internal::conic_arc_box(
-            b.exact, b.intervals, box(tr.construct_min_vertex_2_object()(c)),
+            exact(b), b.intervals, box(tr.construct_min_vertex_2_object()(c)),
             box(tr.construct_max_vertex_2_object()(c)), this->backend().is_vertical(c)));
     const Interval_box p = box(v->point());
     int r = -1;
@@ -1001,15 +1018,17 @@ private:
     }
   }
 
-  static Conic_coefficients squared_distance(const Site_2& s) {
-    return typename Base::Geom_traits::Construct_squared_distance_coefficients_2()(s);
+  static Squared_distance squared_distance(const Site_2& s) {
+    Squared_distance d{typename Base::Geom_traits::Construct_squared_distance_coefficients_2()(s), {}};
+    d.intervals = Anisotropic_Voronoi_2::internal::interval_conic(d.exact);
+    return d;
   }
 
   std::map<Point_2, std::size_t> taken_;
   // The sites' polynomials d^2 (their paraboloids), and that of the site being inserted: a
   // site's bisectors are their differences.
-  std::vector<Conic_coefficients> paraboloids_;
-  Conic_coefficients new_paraboloid_;
+  std::vector<Squared_distance> squared_distances_;
+  Squared_distance new_squared_distance_;
   // (hashed: an insertion looks up a few hundred, among all the diagram's; references to
   // the elements stay valid as it grows)
   typedef std::unordered_map<std::pair<std::size_t, std::size_t>, Bisector,
