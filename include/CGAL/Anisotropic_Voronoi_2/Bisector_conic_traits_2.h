@@ -8,6 +8,7 @@
 #include <CGAL/Arr_tags.h>
 #include <CGAL/tags.h>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/variant.hpp>
 
 #include <algorithm>
@@ -99,7 +100,14 @@ public:
   struct Compare_y_at_x_2 {
     Comparison_result operator()(const Point_2& p, const X_monotone_curve_2& cv) const {
       if (p.is_identical(cv.left()) || p.is_identical(cv.right())) return EQUAL;
-      if (!cv.is_vertical()) return internal::bisector_conic::compare_y(p.y(), cv.y(), p.x());
+      if (!cv.is_vertical()) {
+        if (!Bisector_conic_filter::exact_only()) { // p's enclosure of its y is at hand
+          const Interval c = cv.y()(p.x_interval());
+          if (p.y_interval().sup() < c.inf()) return SMALLER;
+          if (p.y_interval().inf() > c.sup()) return LARGER;
+        }
+        return internal::bisector_conic::compare_y(p.y(), cv.y(), p.x());
+      }
       if (internal::bisector_conic::compare_y(p.y(), cv.left().y(), p.x()) == SMALLER)
         return SMALLER;
       if (internal::bisector_conic::compare_y(p.y(), cv.right().y(), p.x()) == LARGER)
@@ -303,25 +311,29 @@ private:
   static bool unique_pair_overlaps(const Y_formula& y1, const Y_formula& y2, const Algebraic_x& x) {
     if (Bisector_conic_filter::exact_only()) return false;
     const internal::Upward_rounding upward; // for the branches' enclosures
-    auto branches = [&x](const Y_formula& y) {
-      std::vector<std::pair<int, Interval>> r;
-      for (int s : y.branch() == 0 ? std::vector<int>{0} : std::vector<int>{1, -1}) {
+    typedef std::array<std::pair<int, Interval>, 2> Branches;
+    auto branches = [&x](const Y_formula& y, Branches& r) { // how many (none if unbounded)
+      const int n = y.branch() == 0 ? 1 : 2;
+      for (int i = 0; i < n; ++i) {
+        const int s = n == 1 ? 0 : 1 - 2 * i;
         const Interval v = Y_formula(y.conic(), s)(x.interval);
-        if (!(v.inf() > -HUGE_VAL && v.sup() < HUGE_VAL)) return std::vector<std::pair<int, Interval>>();
-        r.emplace_back(s, v);
+        if (!(v.inf() > -HUGE_VAL && v.sup() < HUGE_VAL)) return 0;
+        r[i] = {s, v};
       }
-      return r;
+      return n;
     };
-    const auto b1 = branches(y1), b2 = branches(y2);
-    if (b1.empty() || b2.empty()) return false;
+    Branches b1, b2;
+    const int n1 = branches(y1, b1), n2 = branches(y2, b2);
     int overlapping = 0;
     bool ours = false;
-    for (const auto& u : b1)
-      for (const auto& v : b2)
+    for (int i = 0; i < n1; ++i)
+      for (int j = 0; j < n2; ++j) {
+        const auto &u = b1[i], &v = b2[j];
         if (!(u.second.sup() < v.second.inf() || v.second.sup() < u.second.inf())) {
           ++overlapping;
           ours = u.first == y1.branch() && v.first == y2.branch();
         }
+      }
     return overlapping == 1 && ours;
   }
 
@@ -526,9 +538,9 @@ private:
     if (g->degree_in_y() == 1 && g->y1().degree() == 0 && g->y0().degree() <= 1)
       return clip_line(g, cv, oi); // the bisector of two sites with one metric
     if (cv.xmin() == cv.xmax()) return oi;
-    std::vector<Algebraic_x> base = {x0, x1};
-    auto add_inside = [&](const std::vector<std::pair<Algebraic_x, int>>& roots,
-                          std::vector<Algebraic_x>& to) {
+    typedef boost::container::small_vector<Algebraic_x, 6> Xs; // (no allocation, mostly)
+    Xs base = {x0, x1};
+    auto add_inside = [&](const std::vector<std::pair<Algebraic_x, int>>& roots, Xs& to) {
       for (const auto& r : roots)
         if (cmp(r.first, x0) == LARGER && cmp(r.first, x1) == SMALLER) to.push_back(r.first);
     };
@@ -549,8 +561,8 @@ private:
     } else {
       add_inside(roots_of(g->y1()), base); // the pole
     }
-    std::vector<Algebraic_x> crossings[2];
-    auto add_crossings = [&](const Rational& y, std::vector<Algebraic_x>& to) {
+    Xs crossings[2];
+    auto add_crossings = [&](const Rational& y, Xs& to) {
       if (!Bisector_conic_filter::exact_only() && certified(g->value_on_line(xs_range, to_ia(y)))) return;
       add_inside(roots_of(g->at_y(y)), to);
     };
@@ -567,7 +579,7 @@ private:
       return sign_at(g->disc(), x);
     };
     const Y_formula bottom(cv.ymin()), top(cv.ymax());
-    std::vector<int> branches;
+    boost::container::small_vector<int, 2> branches;
     if (!two) branches = {0};
     else if (disc_may_vanish && is_zero(g->disc())) branches = {1}; // a double line: one branch
     else branches = {1, -1};
@@ -595,7 +607,7 @@ private:
     };
     for (int s : branches) {
       const Y_formula y(g, s);
-      std::vector<Algebraic_x> xs = base;
+      Xs xs = base;
       for (int i : {0, 1})
         for (const Algebraic_x& x : crossings[i])
           if (crosses(s, i == 0 ? bottom : top, x)) xs.push_back(x);

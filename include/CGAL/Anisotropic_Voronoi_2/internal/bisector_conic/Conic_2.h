@@ -174,9 +174,6 @@ public:
     if (is_negative(k_[first])) g = -g;
     if (g != 1) // (the callers' coefficients are mostly primitive already)
       for (Integer& z : k_) z /= g;
-    const Integer &a = k_[0], &b = k_[1], &d = k_[3], &e = k_[4], &f = k_[5];
-    y1_ = Polynomial_1(e, b);
-    y0_ = Polynomial_1(f, d, a);
     // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
     // and no overflow of doubles for huge coefficients).
     const long top = max_bit_length(k_);
@@ -193,11 +190,18 @@ public:
   /// 2 if c != 0, 1 if the curve is a graph y = -y0/y1 (c = 0), 0 if only vertical lines.
   int degree_in_y() const {
     if (!is_zero(k_[2])) return 2;
-    return is_zero(y1_) ? 0 : 1;
+    return is_zero(k_[1]) && is_zero(k_[4]) ? 0 : 1;
   }
   const Integer& y2() const { return k_[2]; }
-  const Polynomial_1& y1() const { return y1_; }
-  const Polynomial_1& y0() const { return y0_; }
+  /// b x + e and a x^2 + d x + f (on first use: the filters take the intervals).
+  const Polynomial_1& y1() const {
+    if (!y1_) y1_ = Polynomial_1(k_[4], k_[1]);
+    return *y1_;
+  }
+  const Polynomial_1& y0() const {
+    if (!y0_) y0_ = Polynomial_1(k_[5], k_[3], k_[0]);
+    return *y0_;
+  }
   /// y1^2 - 4 c y0: the branches y = (-y1 +- sqrt(disc)) / 2c exist where it is >= 0.
   const Polynomial_1& disc() const {
     if (!disc_) { // (b^2 - 4ac) x^2 + (2be - 4cd) x + e^2 - 4cf, without polynomial temporaries
@@ -291,7 +295,7 @@ public:
   }
   /// The y-coefficients of the polynomial at a rational x: {y^0, y^1, y^2}.
   std::array<Rational, 3> at_x(const Rational& x) const {
-    return {{evaluate(y0_, x), evaluate(y1_, x), Rational(k_[2])}};
+    return {{evaluate(y0(), x), evaluate(y1(), x), Rational(k_[2])}};
   }
 
 private:
@@ -311,7 +315,7 @@ private:
 
   std::array<Integer, 6> k_;
   std::array<Interval, 6> ik_;
-  Polynomial_1 y1_, y0_;
+  mutable boost::optional<Polynomial_1> y1_, y0_;
   mutable boost::optional<Polynomial_1> disc_; // on first use: a line never needs it
 };
 
