@@ -583,6 +583,23 @@ private:
     if (!two) branches = {0};
     else if (disc_may_vanish && is_zero(g->disc())) branches = {1}; // a double line: one branch
     else branches = {1, -1};
+    // A point where g crosses a side y = c of the box lies on the line y - c = 0 too: made as
+    // a common point of both, an intersection with a box side on that line knows it as the
+    // root it is (rather than comparing it exactly with the resultant's).
+    std::shared_ptr<const Conic_2> levels[2];
+    auto level_through = [&](const Algebraic_x& x) -> const std::shared_ptr<const Conic_2>* {
+      for (int i : {0, 1})
+        for (const Algebraic_x& c : crossings[i])
+          if (c.shares_root(x)) {
+            if (!levels[i]) {
+              const Rational& y = i == 0 ? cv.ymin() : cv.ymax(); // d y - n = 0 for y = n / d
+              levels[i] = std::make_shared<const Conic_2>(std::array<Integer, 6>{
+                  {Integer(0), Integer(0), Integer(0), Integer(0), y.denominator(), -y.numerator()}});
+            }
+            return &levels[i];
+          }
+      return nullptr;
+    };
     // Points where both branches meet are shared by their arcs.
     std::vector<std::pair<Algebraic_x, Point_2>> meeting;
     auto point_at = [&](const Algebraic_x& x, const Y_formula& y) {
@@ -592,6 +609,7 @@ private:
         meeting.emplace_back(x, Point_2(x, y));
         return meeting.back().second;
       }
+      if (const auto* line = level_through(x)) return Point_2(x, y, g, *line);
       return Point_2(x, y);
     };
     // At a crossing x of the level y = c, (x, c) is on g: on the one branch if there is one,
