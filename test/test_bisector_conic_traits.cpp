@@ -139,6 +139,23 @@ TEST(BisectorConicTraits, CrossingsOfTheBoxSidesWithoutTheExactPath) {
   }
 }
 
+// Where a curve crosses a side y = c of its box, its arc ends on the line y = c as a common
+// point of both: an intersection with that side then knows the root. Only there: the end on
+// a vertical side of the box is not on that line.
+TEST(BisectorConicTraits, AnEndOnAHorizontalSideIsACommonPointWithItsLine) {
+  const auto circle = conic(1, 0, 1, 0, 0, -1), bottom = conic(0, 0, 0, 0, 2, -1); // y = 1/2
+  const std::vector<Arc> arcs = arcs_of(in_box(circle, 0, Q(1, 2), 2, 2));
+  ASSERT_EQ(arcs.size(), 1u); // the upper branch from (0, 1) to (sqrt(3)/2, 1/2)
+  const Arc& a = arcs.front();
+  EXPECT_TRUE(eq(a.left(), rational(0, 1)));
+  EXPECT_FALSE(a.left().vanishes(*bottom));
+  EXPECT_TRUE(a.right().vanishes(*bottom));
+  EXPECT_NEAR(a.right().to_double().first, std::sqrt(0.75), 1e-12);
+  const auto xs = intersections(a, segment(0, Q(1, 2), 2, Q(1, 2)));
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_TRUE(pt(crossing(xs.front())).is_identical(a.right()));
+}
+
 TEST(BisectorConicTraits, MakeXMonotoneHyperbolaAndDegenerateConics) {
   // xy = 1: a graph with a pole at x = 0
   std::vector<Arc> a = arcs_of(in_box(conic(0, 1, 0, 0, 0, -1), -2, -2, 2, 2));
