@@ -78,6 +78,7 @@ public:
     std::vector<boost::variant<Point_2, X_monotone_curve_2>> parts;
     traits_.make_x_monotone_2_object()(Curve_2(std::make_shared<const Conic_2>(z), x0, y0, x1, y1),
                                        std::back_inserter(parts));
+    const Y_formula bottom(y0), top(y1);
     for (const auto& part : parts) {
       if (const Point_2* p = boost::get<Point_2>(&part)) {
         *out++ = Curve_or_point(*p);
@@ -89,8 +90,7 @@ public:
         on_side = compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL;
       } else {
         const Algebraic_x q = internal::bisector_conic::x_between(cv.left().x(), cv.right().x());
-        on_side = compare_y(cv.y(), Y_formula(y0), q) == EQUAL ||
-                  compare_y(cv.y(), Y_formula(y1), q) == EQUAL;
+        on_side = compare_y(cv.y(), bottom, q) == EQUAL || compare_y(cv.y(), top, q) == EQUAL;
       }
       if (!on_side) *out++ = Curve_or_point(cv);
     }

@@ -47,9 +47,9 @@ Interval_conic interval_conic(const Coefficients& f) {
 /// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2, where |dx| <= hx and |dy| <= hy:
 /// the terms odd in dx or dy lie in [-r, r], r = |f_x| hx + |f_y| hy + |b| hx hy, and
 /// dx^2, dy^2 in [0, hx^2], [0, hy^2] (as tight as the interval products, with fewer of them).
-inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
+/// (evaluate_upward() is the same while an Upward_rounding is alive.)
+inline Interval evaluate_upward(const Interval_conic& f, const Interval_box& b) {
   typedef Fast_interval I;
-  const Upward_rounding upward; // so every double below rounds up: an upper bound
   const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
   const double hx = (std::max)(x0 - b.x.inf(), b.x.sup() - x0),
                hy = (std::max)(y0 - b.y.inf(), b.y.sup() - y0);
@@ -64,6 +64,10 @@ inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
   const double r = magnitude(fx) * hx + magnitude(fy) * hy + magnitude(B) * (hx * hy);
   if (!(r <= std::numeric_limits<double>::max())) return Interval::largest(); // unbounded, NaN
   return safe(value + I(-r, r) + A * I(0, hx * hx) + C * I(0, hy * hy));
+}
+inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
+  const Upward_rounding upward; // so every double rounds up: upper bounds
+  return evaluate_upward(f, b);
 }
 
 /*!
@@ -81,10 +85,10 @@ inline bool may_be_on(const Interval_conic* f, const Interval_conic& g, const In
     const Interval_box c = todo.back().first;
     const int level = todo.back().second;
     todo.pop_back();
-    const Interval w = evaluate(g, c);
+    const Interval w = evaluate_upward(g, c);
     if (w.inf() > 0 || (zero && w.sup() < 0)) continue;
     if (f) {
-      const Interval v = evaluate(*f, c);
+      const Interval v = evaluate_upward(*f, c);
       if (v.inf() > 0 || v.sup() < 0) continue;
     }
     if (level == depth || --budget <= 0) return true;
