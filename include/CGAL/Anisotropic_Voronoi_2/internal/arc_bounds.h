@@ -47,7 +47,7 @@ Interval_conic interval_conic(const Coefficients& f) {
 /// f(x0, y0) + f_x dx + f_y dy + a dx^2 + b dx dy + c dy^2, where |dx| <= hx and |dy| <= hy:
 /// the terms odd in dx or dy lie in [-r, r], r = |f_x| hx + |f_y| hy + |b| hx hy, and
 /// dx^2, dy^2 in [0, hx^2], [0, hy^2] (as tight as the interval products, with fewer of them).
-/// (evaluate_upward() is the same while an Upward_rounding is alive.)
+/// Only while an Upward_rounding is alive (loops hold one for all their evaluations).
 inline Interval evaluate_upward(const Interval_conic& f, const Interval_box& b) {
   typedef Fast_interval I;
   const double x0 = (b.x.inf() + b.x.sup()) / 2, y0 = (b.y.inf() + b.y.sup()) / 2;
@@ -65,6 +65,7 @@ inline Interval evaluate_upward(const Interval_conic& f, const Interval_box& b) 
   if (!(r <= std::numeric_limits<double>::max())) return Interval::largest(); // unbounded, NaN
   return safe(value + I(-r, r) + A * I(0, hx * hx) + C * I(0, hy * hy));
 }
+/// The same, under its own rounding mode.
 inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
   const Upward_rounding upward; // so every double rounds up: upper bounds
   return evaluate_upward(f, b);
