@@ -166,19 +166,21 @@ private:
   typedef Anisotropic_Voronoi_2::internal::Local_point_location<Base_arrangement,
                                                                 typename Base::Point_location>
       Local_point_location;
-  typedef typename Base::Geom_traits::Conic_coefficients Conic_coefficients;
+  typedef typename Backend::Integer_coefficients Integer_coefficients;
   typedef Anisotropic_Voronoi_2::internal::Interval_conic Interval_conic;
-  // A site's polynomial d^2 (its paraboloid), exactly and in intervals.
+  // A site's polynomial d^2 (its paraboloid), exactly (integers over a common denominator)
+  // and in intervals.
   struct Squared_distance {
-    Conic_coefficients exact;
+    Anisotropic_Voronoi_2::internal::Scaled_integer_conic exact;
     Interval_conic intervals;
   };
   // d_a^2 - d_u^2: in intervals (the difference of theirs, so that a bisector the filters
-  // decide needs no rationals), and exactly on first use.
+  // decide needs no exact numbers), and on first use exactly, as primitive integers (a
+  // positive multiple: the same curve and signs, and no rational arithmetic).
   struct Bisector {
     std::size_t a, u;
     Interval_conic intervals;
-    mutable boost::optional<Conic_coefficients> exact_;
+    mutable boost::optional<Integer_coefficients> exact_;
   };
 
   // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
@@ -480,9 +482,9 @@ private:
     return cache.emplace(key, std::move(b)).first->second;
   }
 
-  const Conic_coefficients& exact(const Bisector& b) const {
+  const Integer_coefficients& exact(const Bisector& b) const {
     if (!b.exact_)
-      b.exact_ = typename Base::Geom_traits::Construct_bisector_coefficients_2()(
+      b.exact_ = Anisotropic_Voronoi_2::internal::primitive_difference(
           squared_distance_of(b.a).exact, squared_distance_of(b.u).exact);
     return *b.exact_;
   }
@@ -542,7 +544,7 @@ private:
   // it also has points on none of them there.
   std::vector<Arr_curve_2> clipped(const Bisector& b, const Box_2& c, bool& isolated_points) const {
     std::vector<typename Backend::Curve_or_point> parts;
-    this->backend().clip_to_box(exact(b), c, std::back_inserter(parts));
+    this->backend().clip_integer_conic_to_box(exact(b), c, std::back_inserter(parts));
     std::vector<Arr_curve_2> curves;
     for (const auto& part : parts)
       if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
@@ -580,7 +582,7 @@ private:
     if (r.inf() > 0) sg = POSITIVE;
     else if (r.sup() < 0) sg = NEGATIVE;
     else if (filter_only) return ZERO;
-    else sg = this->backend().sign_at(exact(f), v->point());
+    else sg = this->backend().sign_of_integer_conic_at(exact(f), v->point());
     cache.emplace(key, sg);
     return sg;
   }
@@ -1019,9 +1021,9 @@ private:
   }
 
   static Squared_distance squared_distance(const Site_2& s) {
-    Squared_distance d{typename Base::Geom_traits::Construct_squared_distance_coefficients_2()(s), {}};
-    d.intervals = Anisotropic_Voronoi_2::internal::interval_conic(d.exact);
-    return d;
+    const auto c = typename Base::Geom_traits::Construct_squared_distance_coefficients_2()(s);
+    return {Anisotropic_Voronoi_2::internal::scaled_integer_conic(c),
+            Anisotropic_Voronoi_2::internal::interval_conic(c)};
   }
 
   std::map<Point_2, std::size_t> taken_;

@@ -71,6 +71,13 @@ typedef unspecified_type Box_2;
 typedef unspecified_type Conic_coefficients;
 
 /*!
+`std::array<CGAL::Gmpz, 6>`: the same with integer coefficients. Differences of paraboloids
+kept over a common denominator come as integers: the loose diagram hands its bisectors over
+in this form, which saves the rational arithmetic of `Conic_coefficients`.
+*/
+typedef unspecified_type Integer_coefficients;
+
+/*!
 `boost::variant<X_monotone_curve_2, Point_2>`: one piece of a clipped conic, an
 \f$ x \f$-monotone curve or an isolated point.
 */
@@ -128,12 +135,24 @@ template <class OutputIterator>
 OutputIterator clip_to_box(const Conic_coefficients& c, const Box_2& b, OutputIterator out) const;
 
 /*!
+The same as `clip_to_box()` for the conic with integer coefficients `z`.
+*/
+template <class OutputIterator>
+OutputIterator clip_integer_conic_to_box(const Integer_coefficients& z, const Box_2& b,
+                                         OutputIterator out) const;
+
+/*!
 The exact sign of the polynomial `c` at the point `p`. This is the one predicate the
 envelope computation reduces to: which of two paraboloids
 \f$ z_v(p) = (p-v)^T M_v (p-v) \f$ is lower at `p` is the sign of their bisector polynomial
 there (Section 3).
 */
 Sign sign_at(const Conic_coefficients& c, const Point_2& p) const;
+
+/*!
+The same as `sign_at()` for the conic with integer coefficients `z`.
+*/
+Sign sign_of_integer_conic_at(const Integer_coefficients& z, const Point_2& p) const;
 
 /*!
 A point in the relative interior of the bounded \f$ x \f$-monotone curve `cv`.

@@ -44,6 +44,8 @@ public:
   typedef typename K::Iso_rectangle_2 Box_2;
   /// a x^2 + b xy + c y^2 + d x + e y + f with rational coefficients.
   typedef std::array<FT, 6> Conic_coefficients;
+  /// The same with integer coefficients.
+  typedef internal::Integer_conic_coefficients Integer_coefficients;
   typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
 
   static const char* name() { return "algebraic"; }
@@ -52,7 +54,10 @@ public:
 
   /// The primitive integer polynomial of a conic, as the algebraic kernel wants it.
   static Polynomial_2 polynomial(const Conic_coefficients& c) {
-    const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(c);
+    return polynomial(internal::primitive_integer_coefficients(c));
+  }
+  static Polynomial_2 polynomial(Integer_coefficients z) {
+    internal::make_primitive(z);
     std::array<CORE::BigInt, 6> n;
     for (int i = 0; i < 6; ++i) mpz_set(n[i].get_mp(), z[i].mpz());
     typedef typename Polynomial_2::NT Polynomial_1;
@@ -104,7 +109,13 @@ public:
   template <class OutputIterator>
   OutputIterator clip_to_box(const Conic_coefficients& c, const Box_2& b,
                              OutputIterator out) const {
-    const Curve_2 cv = traits_.construct_curve_2_object()(polynomial(c));
+    return clip_integer_conic_to_box(internal::primitive_integer_coefficients(c), b, out);
+  }
+  /// The same for integer coefficients.
+  template <class OutputIterator>
+  OutputIterator clip_integer_conic_to_box(const Integer_coefficients& z, const Box_2& b,
+                                           OutputIterator out) const {
+    const Curve_2 cv = traits_.construct_curve_2_object()(polynomial(z));
     std::vector<CGAL::Object> parts;
     traits_.make_x_monotone_2_object()(cv, std::back_inserter(parts));
     for (const CGAL::Object& o : parts) {
@@ -152,8 +163,12 @@ public:
   /// first rounds cannot decide. (The kernel's Sign_at_2 is not used: it evaluates the
   /// curve's normalised square-free polynomial, whose sign may differ from ours.)
   Sign sign_at(const Conic_coefficients& c, const Point_2& p) const {
+    return sign_of_integer_conic_at(internal::primitive_integer_coefficients(c), p);
+  }
+  /// The same for integer coefficients.
+  Sign sign_of_integer_conic_at(const Integer_coefficients& z, const Point_2& p) const {
     const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
-    const Polynomial_2 f = polynomial(c);
+    const Polynomial_2 f = polynomial(z);
     for (long prec = 16; ; prec *= 2) {
       if (prec == 128 && kernel.is_zero_at_2_object()(f, p.xy())) return ZERO;
       const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), prec);

@@ -40,6 +40,8 @@ public:
   typedef typename K::Iso_rectangle_2 Box_2;
   /// a x^2 + b xy + c y^2 + d x + e y + f with rational coefficients.
   typedef std::array<FT, 6> Conic_coefficients;
+  /// The same with integer coefficients.
+  typedef internal::Integer_conic_coefficients Integer_coefficients;
   typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
 
   static const char* name() { return "bisector"; }
@@ -70,7 +72,12 @@ public:
   template <class OutputIterator>
   OutputIterator clip_to_box(const Conic_coefficients& c, const Box_2& b,
                              OutputIterator out) const {
-    const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(c);
+    return clip_integer_conic_to_box(internal::primitive_integer_coefficients(c), b, out);
+  }
+  /// The same for integer coefficients.
+  template <class OutputIterator>
+  OutputIterator clip_integer_conic_to_box(const Integer_coefficients& z, const Box_2& b,
+                                           OutputIterator out) const {
     if (std::all_of(z.begin(), z.end(), [](const Gmpz& v) { return v == 0; }))
       throw Backend_error("bisector conic backend: the zero polynomial has no curve");
     const Rational x0 = internal::to_gmpq(b.xmin()), x1 = internal::to_gmpq(b.xmax()),
@@ -99,7 +106,10 @@ public:
 
   /// Sign of the conic polynomial at p, exact (intervals first).
   Sign sign_at(const Conic_coefficients& c, const Point_2& p) const {
-    const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(c);
+    return sign_of_integer_conic_at(internal::primitive_integer_coefficients(c), p);
+  }
+  /// The same for integer coefficients.
+  Sign sign_of_integer_conic_at(const Integer_coefficients& z, const Point_2& p) const {
     int first = 0;
     while (first < 6 && z[first] == 0) ++first;
     if (first == 6) return ZERO;

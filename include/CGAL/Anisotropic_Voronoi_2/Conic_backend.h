@@ -101,6 +101,8 @@ public:
   typedef typename K::Iso_rectangle_2 Box_2;
   /// a x^2 + b xy + c y^2 + d x + e y + f with rational coefficients.
   typedef std::array<FT, 6> Conic_coefficients;
+  /// The same with integer coefficients.
+  typedef internal::Integer_conic_coefficients Integer_coefficients;
   typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
 
   static const char* name() { return "conic"; }
@@ -137,37 +139,22 @@ public:
   template <class OutputIterator>
   OutputIterator clip_to_box(const Conic_coefficients& cf, const Box_2& box,
                              OutputIterator out) const {
-    std::array<Rational, 6> q;
-    for (int i = 0; i < 6; ++i) q[i] = rational(cf[i]);
-    const Rat_box b = rat_box(box);
-    if (is_zero(q[0]) && is_zero(q[1]) && is_zero(q[2])) {
-      if (!is_zero(q[3]) || !is_zero(q[4]))
-        clip_line(rational_line(q[3], q[4], q[5]), b, boost::none, out);
-      else if (is_zero(q[5]))
-        throw Backend_error("conic backend: the zero polynomial has no curve");
-      return out;
-    }
-    const Rational &A = q[0], &B = q[1], &C = q[2], &D = q[3], &E = q[4], &F = q[5];
-    // 8 det of the symmetric 3x3 matrix of the conic: zero iff it is degenerate.
-    const Rational det = 2 * A * (4 * C * F - E * E) - B * (2 * B * F - D * E) +
-                         D * (B * E - 2 * C * D);
-    if (is_zero(det))
-      clip_degenerate(q, b, out);
-    else
-      clip_smooth(q, b, out);
-    return out;
+    return clip(rationals(cf), box, out);
+  }
+  /// The same for integer coefficients.
+  template <class OutputIterator>
+  OutputIterator clip_integer_conic_to_box(const Integer_coefficients& z, const Box_2& box,
+                                           OutputIterator out) const {
+    return clip(rationals(z), box, out);
   }
 
   /// Sign of the conic polynomial at p, exact (CORE::Expr decides signs exactly).
   Sign sign_at(const Conic_coefficients& cf, const Point_2& p) const {
-    const Algebraic &x = p.x(), &y = p.y();
-    const Algebraic m[6] = {x * x, x * y, y * y, x, y, Algebraic(1)};
-    Algebraic v(0);
-    for (int i = 0; i < 6; ++i) { // skipping zero terms keeps the expression small
-      const Rational r = rational(cf[i]);
-      if (!is_zero(r)) v += Algebraic(r) * m[i];
-    }
-    return CGAL::sign(v);
+    return sign_of(rationals(cf), p);
+  }
+  /// The same for integer coefficients.
+  Sign sign_of_integer_conic_at(const Integer_coefficients& z, const Point_2& p) const {
+    return sign_of(rationals(z), p);
   }
 
   /// A point in the relative interior of a bounded x-monotone curve, with a rational
@@ -297,6 +284,43 @@ private:
   static bool is_zero(const Rational& r) { return CGAL::sign(r) == ZERO; }
 
   static Rational rational(const FT& v) { return Rational(internal::to_gmpq(v).mpq()); }
+  static Rational rational(const Gmpz& v) { return Rational(Gmpq(v).mpq()); }
+  template <class Coefficients>
+  static std::array<Rational, 6> rationals(const Coefficients& c) {
+    std::array<Rational, 6> q;
+    for (int i = 0; i < 6; ++i) q[i] = rational(c[i]);
+    return q;
+  }
+
+  template <class OutputIterator>
+  OutputIterator clip(const std::array<Rational, 6>& q, const Box_2& box, OutputIterator out) const {
+    const Rat_box b = rat_box(box);
+    if (is_zero(q[0]) && is_zero(q[1]) && is_zero(q[2])) {
+      if (!is_zero(q[3]) || !is_zero(q[4]))
+        clip_line(rational_line(q[3], q[4], q[5]), b, boost::none, out);
+      else if (is_zero(q[5]))
+        throw Backend_error("conic backend: the zero polynomial has no curve");
+      return out;
+    }
+    const Rational &A = q[0], &B = q[1], &C = q[2], &D = q[3], &E = q[4], &F = q[5];
+    // 8 det of the symmetric 3x3 matrix of the conic: zero iff it is degenerate.
+    const Rational det = 2 * A * (4 * C * F - E * E) - B * (2 * B * F - D * E) +
+                         D * (B * E - 2 * C * D);
+    if (is_zero(det))
+      clip_degenerate(q, b, out);
+    else
+      clip_smooth(q, b, out);
+    return out;
+  }
+
+  static Sign sign_of(const std::array<Rational, 6>& q, const Point_2& p) {
+    const Algebraic &x = p.x(), &y = p.y();
+    const Algebraic m[6] = {x * x, x * y, y * y, x, y, Algebraic(1)};
+    Algebraic v(0);
+    for (int i = 0; i < 6; ++i) // skipping zero terms keeps the expression small
+      if (!is_zero(q[i])) v += Algebraic(q[i]) * m[i];
+    return CGAL::sign(v);
+  }
 
   static Rat_box rat_box(const Box_2& b) {
     return {rational(b.xmin()), rational(b.xmax()), rational(b.ymin()), rational(b.ymax())};

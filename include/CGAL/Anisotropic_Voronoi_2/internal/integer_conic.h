@@ -1,4 +1,5 @@
-// Exact conversion of rational conic coefficients to a primitive integer polynomial.
+// Exact conversion of rational conic coefficients to integer ones, and differences of conics
+// in integers.
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_INTEGER_CONIC_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_INTEGER_CONIC_H
 
@@ -16,27 +17,78 @@ inline const Gmpq& to_gmpq(const Gmpq& q) { return q; }
 template <class ET>
 Gmpq to_gmpq(const Lazy_exact_nt<ET>& q) { return Gmpq(q.exact()); }
 
+/// Integer coefficients of a conic (a, b, c, d, e, f of a x^2 + b xy + c y^2 + d x + e y + f).
+typedef std::array<Gmpz, 6> Integer_conic_coefficients;
+
+/// Divides the integers by their gcd, which is positive: the signs stay.
+inline void make_primitive(Integer_conic_coefficients& r) {
+  Gmpz g(0);
+  for (const Gmpz& x : r) {
+    mpz_gcd(g.mpz(), g.mpz(), x.mpz());
+    if (mpz_cmp_ui(g.mpz(), 1) == 0) return; // (mostly after two)
+  }
+  if (mpz_sgn(g.mpz()) != 0)
+    for (Gmpz& x : r) mpz_divexact(x.mpz(), x.mpz(), g.mpz());
+}
+
+/// Rational conic coefficients as p / d, with integers p and d > 0 (the lcm of the
+/// denominators): the difference of two such conics needs no rational arithmetic.
+struct Scaled_integer_conic {
+  Integer_conic_coefficients p;
+  Gmpz d;
+};
+
+inline Scaled_integer_conic scaled_integer_conic(const std::array<Gmpq, 6>& q) {
+  Scaled_integer_conic r; // each Gmpz with its own representation, written in place
+  mpz_set_ui(r.d.mpz(), 1);
+  for (const Gmpq& x : q) mpz_lcm(r.d.mpz(), r.d.mpz(), mpq_denref(x.mpq()));
+  Gmpz t;
+  for (int i = 0; i < 6; ++i) {
+    mpz_divexact(t.mpz(), r.d.mpz(), mpq_denref(q[i].mpq()));
+    mpz_mul(r.p[i].mpz(), mpq_numref(q[i].mpq()), t.mpz());
+  }
+  return r;
+}
+
 /// Multiplies the rationals by the lcm of their denominators and divides by the gcd of the
 /// resulting numerators: the same curve always gives the same integers (the arrangement
 /// kernels cache curve analyses by polynomial).
-inline std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<Gmpq, 6>& q) {
-  Gmpz l(1), g(0), t;
-  for (const Gmpq& x : q) mpz_lcm(l.mpz(), l.mpz(), mpq_denref(x.mpq()));
-  std::array<Gmpz, 6> r; // each with its own representation, written in place
+inline Integer_conic_coefficients primitive_integer_coefficients(const std::array<Gmpq, 6>& q) {
+  Integer_conic_coefficients r = scaled_integer_conic(q).p;
+  make_primitive(r);
+  return r;
+}
+
+/// The primitive integer coefficients of u - v, a positive multiple of it:
+/// (u.p v.d - v.p u.d) / gcd(u.d, v.d), made primitive.
+inline Integer_conic_coefficients primitive_difference(const Scaled_integer_conic& u,
+                                                       const Scaled_integer_conic& v) {
+  Gmpz g, mu, mv;
+  mpz_gcd(g.mpz(), u.d.mpz(), v.d.mpz());
+  mpz_divexact(mu.mpz(), v.d.mpz(), g.mpz());
+  mpz_divexact(mv.mpz(), u.d.mpz(), g.mpz());
+  const bool unit_u = mpz_cmp_ui(mu.mpz(), 1) == 0; // (dyadic inputs: one of the two is 1)
+  Integer_conic_coefficients r;
   for (int i = 0; i < 6; ++i) {
-    mpz_divexact(t.mpz(), l.mpz(), mpq_denref(q[i].mpq()));
-    mpz_mul(r[i].mpz(), mpq_numref(q[i].mpq()), t.mpz());
-    mpz_gcd(g.mpz(), g.mpz(), r[i].mpz());
+    if (unit_u) mpz_set(r[i].mpz(), u.p[i].mpz());
+    else mpz_mul(r[i].mpz(), u.p[i].mpz(), mu.mpz());
+    mpz_submul(r[i].mpz(), v.p[i].mpz(), mv.mpz());
   }
-  if (g != 0 && g != 1)
-    for (Gmpz& x : r) mpz_divexact(x.mpz(), x.mpz(), g.mpz());
+  make_primitive(r);
   return r;
 }
 
 template <class FT>
-std::array<Gmpz, 6> primitive_integer_coefficients(const std::array<FT, 6>& c) {
-  return primitive_integer_coefficients(std::array<Gmpq, 6>{
-      {to_gmpq(c[0]), to_gmpq(c[1]), to_gmpq(c[2]), to_gmpq(c[3]), to_gmpq(c[4]), to_gmpq(c[5])}});
+std::array<Gmpq, 6> to_gmpq(const std::array<FT, 6>& c) {
+  return {{to_gmpq(c[0]), to_gmpq(c[1]), to_gmpq(c[2]), to_gmpq(c[3]), to_gmpq(c[4]), to_gmpq(c[5])}};
+}
+template <class FT>
+Integer_conic_coefficients primitive_integer_coefficients(const std::array<FT, 6>& c) {
+  return primitive_integer_coefficients(to_gmpq(c));
+}
+template <class FT>
+Scaled_integer_conic scaled_integer_conic(const std::array<FT, 6>& c) {
+  return scaled_integer_conic(to_gmpq(c));
 }
 
 } // namespace internal

@@ -167,12 +167,15 @@ class Conic_2 {
 public:
   explicit Conic_2(std::array<Integer, 6> k) : k_(std::move(k)) {
     Integer g(0);
-    for (const Integer& z : k_) mpz_gcd(g.mpz(), g.mpz(), z.mpz());
+    for (const Integer& z : k_) {
+      mpz_gcd(g.mpz(), g.mpz(), z.mpz());
+      if (mpz_cmp_ui(g.mpz(), 1) == 0) break; // (the callers' coefficients are mostly primitive)
+    }
     CGAL_precondition(g != 0);
     int first = 0;
     while (is_zero(k_[first])) ++first;
     if (is_negative(k_[first])) g = -g;
-    if (g != 1) // (the callers' coefficients are mostly primitive already)
+    if (g != 1)
       for (Integer& z : k_) z /= g;
     // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
     // and no overflow of doubles for huge coefficients).
