@@ -3,6 +3,7 @@
 // brute-force nearest-site sampling.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
+#include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/Conic_backend.h>
 #include <CGAL/Anisotropic_Voronoi_2/site_sets.h>
 
@@ -246,6 +247,46 @@ TEST(ConicBackend, SignAt) {
   EXPECT_EQ(backend.sign_at({1, 1, -1, -6, 2, 3}, pt(2 + 2 / sqrt_of(5), 2 + 1 / sqrt_of(5))),
             CGAL::ZERO);
   EXPECT_EQ(backend.to_double(backend.point(FT(1, 4), -3)), std::make_pair(0.25, -3.0));
+}
+
+// The integer entry points of a backend against its rational ones, on a multiple of the
+// conic's integers (not primitive): the same pieces, compared exactly, and the same signs.
+template <class B>
+void expect_integer_entry_points_agree() {
+  const B b{};
+  const auto equal = b.arr_traits().equal_2_object();
+  const std::vector<Conic> conics = {{1, 0, 1, -4, -4, 7},  {1, 1, -1, -6, 2, 3},
+                                     {1, 0, -1, 0, 0, 0},   {0, 0, 0, 1, -2, 1},
+                                     {1, 0, 0, -4, -1, 4},  {1, 0, 1, -2, -2, 2},
+                                     {FT(1, 3), FT(2, 7), FT(5, 2), FT(-3, 4), FT(-9, 5), FT(1, 10)}};
+  std::mt19937 rng(4);
+  for (const Conic& c : conics) {
+    AV::internal::Integer_conic_coefficients z = AV::internal::primitive_integer_coefficients(c);
+    const CGAL::Gmpz k(long(rng() % 6 + 2));
+    for (CGAL::Gmpz& x : z) x = x * k;
+    std::vector<typename B::Curve_or_point> p, q;
+    b.clip_to_box(c, box, std::back_inserter(p));
+    b.clip_integer_conic_to_box(z, box, std::back_inserter(q));
+    ASSERT_EQ(p.size(), q.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto *cp = boost::get<typename B::X_monotone_curve_2>(&p[i]),
+                 *cq = boost::get<typename B::X_monotone_curve_2>(&q[i]);
+      ASSERT_EQ(cp == nullptr, cq == nullptr);
+      if (cp) EXPECT_TRUE(equal(*cp, *cq));
+      else EXPECT_TRUE(equal(boost::get<typename B::Point_2>(p[i]), boost::get<typename B::Point_2>(q[i])));
+    }
+    for (int j = 0; j < 20; ++j) {
+      const typename B::Point_2 at = b.point(FT(int(rng() % 41), 10), FT(int(rng() % 41), 10));
+      EXPECT_EQ(b.sign_of_integer_conic_at(z, at), b.sign_at(c, at));
+    }
+    EXPECT_EQ(b.sign_of_integer_conic_at(z, b.point(2, 3)), b.sign_at(c, b.point(2, 3)));
+  }
+}
+
+TEST(Backends, IntegerEntryPointsAgreeWithRationalOnes) {
+  expect_integer_entry_points_agree<Backend>();
+  expect_integer_entry_points_agree<AV::Algebraic_segment_backend<K>>();
+  expect_integer_entry_points_agree<AV::Bisector_conic_backend<K>>();
 }
 
 TEST(ConicBackend, LineMeetsInterior) {

@@ -4,6 +4,7 @@
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/termination.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 
 #include <gtest/gtest.h>
@@ -107,6 +108,63 @@ TEST(Bisector, CoefficientsAgreeWithDistanceComparison) {
     const auto du = tr.construct_squared_distance_coefficients_2_object()(u);
     EXPECT_EQ(du[0] * x * x + du[1] * x * y + du[2] * y * y + du[3] * x + du[4] * y + du[5],
               u.squared_distance(p));
+  }
+}
+
+// The loose diagram's exact bisectors: differences of paraboloids kept as integers over a
+// common denominator, against the same differences in rationals.
+TEST(IntegerConic, ContentIsTheGcd) {
+  std::mt19937 rng(11);
+  for (int i = 0; i < 20000; ++i) {
+    AV::internal::Integer_conic_coefficients z;
+    for (CGAL::Gmpz& x : z) { // zeros, signs, shared powers of two and odd factors
+      const long v = rng() % 4 == 0 ? 0 : long(rng() % 2001) - 1000;
+      x = CGAL::Gmpz(v) * CGAL::Gmpz(long(1) << (rng() % 40)) * CGAL::Gmpz(long(rng() % 3 + 1));
+    }
+    CGAL::Gmpz g(0);
+    for (const CGAL::Gmpz& x : z) mpz_gcd(g.mpz(), g.mpz(), x.mpz());
+    ASSERT_EQ(CGAL::Gmpz(AV::internal::content(z)), g);
+    const AV::internal::Integer_conic_coefficients p = AV::internal::primitive(z);
+    for (int k = 0; k < 6; ++k) ASSERT_EQ(g == 0 ? z[k] : p[k] * g, z[k]);
+  }
+}
+
+TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Traits tr;
+  auto random_rational = [&]() { // dyadic, decimal or with an odd denominator
+    const long n = long(rng() % 200001) - 100000;
+    const long d[] = {1L << (rng() % 50), 1000, 3 * 7 * 11, 1L << 20};
+    return FT(n) / FT(d[rng() % 4]);
+  };
+  for (int i = 0; i < 300; ++i) {
+    std::array<FT, 6> u, v;
+    if (i % 2 == 0) { // paraboloids of sites
+      u = tr.construct_squared_distance_coefficients_2_object()(
+          Site(Point(U(rng), U(rng)), random_metric(rng, 100)));
+      v = tr.construct_squared_distance_coefficients_2_object()(
+          Site(Point(U(rng), U(rng)), random_metric(rng, 100)));
+    } else { // any rational conics, some coefficients equal or zero
+      for (int k = 0; k < 6; ++k) {
+        u[k] = rng() % 5 == 0 ? FT(0) : random_rational();
+        v[k] = rng() % 5 == 0 ? u[k] : random_rational();
+      }
+      if (u == v) v[5] += 1;
+    }
+    const std::array<FT, 6> diff = tr.construct_bisector_coefficients_2_object()(u, v);
+    const AV::internal::Integer_conic_coefficients z = AV::internal::primitive_difference(
+        AV::internal::scaled_integer_conic(u), AV::internal::scaled_integer_conic(v));
+    // Both primitive with the signs of u - v: the same integers.
+    EXPECT_EQ(z, AV::internal::primitive_integer_coefficients(diff));
+    EXPECT_EQ(CGAL::Gmpz(AV::internal::content(z)), 1);
+    for (int j = 0; j < 5; ++j) { // and the same signs at points
+      const FT x = random_rational(), y = random_rational();
+      const FT f = diff[0] * x * x + diff[1] * x * y + diff[2] * y * y + diff[3] * x + diff[4] * y + diff[5];
+      const FT g = FT(z[0]) * x * x + FT(z[1]) * x * y + FT(z[2]) * y * y + FT(z[3]) * x +
+                   FT(z[4]) * y + FT(z[5]);
+      EXPECT_EQ(CGAL::sign(g), CGAL::sign(f));
+    }
   }
 }
 

@@ -56,8 +56,8 @@ public:
   static Polynomial_2 polynomial(const Conic_coefficients& c) {
     return polynomial(internal::primitive_integer_coefficients(c));
   }
-  static Polynomial_2 polynomial(Integer_coefficients z) {
-    internal::make_primitive(z);
+  static Polynomial_2 polynomial(const Integer_coefficients& c) {
+    const Integer_coefficients z = internal::primitive(c);
     std::array<CORE::BigInt, 6> n;
     for (int i = 0; i < 6; ++i) mpz_set(n[i].get_mp(), z[i].mpz());
     typedef typename Polynomial_2::NT Polynomial_1;

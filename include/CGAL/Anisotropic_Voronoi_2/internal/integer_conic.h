@@ -7,6 +7,7 @@
 #include <CGAL/Gmpz.h>
 #include <CGAL/Lazy_exact_nt.h>
 
+#include <algorithm>
 #include <array>
 
 namespace CGAL {
@@ -20,15 +21,49 @@ Gmpq to_gmpq(const Lazy_exact_nt<ET>& q) { return Gmpq(q.exact()); }
 /// Integer coefficients of a conic (a, b, c, d, e, f of a x^2 + b xy + c y^2 + d x + e y + f).
 typedef std::array<Gmpz, 6> Integer_conic_coefficients;
 
-/// Divides the integers by their gcd, which is positive: the signs stay.
-inline void make_primitive(Integer_conic_coefficients& r) {
-  Gmpz g(0);
-  for (const Gmpz& x : r) {
-    mpz_gcd(g.mpz(), g.mpz(), x.mpz());
-    if (mpz_cmp_ui(g.mpz(), 1) == 0) return; // (mostly after two)
+/// Scratch integers for content(): it runs for every conic, and fresh ones would cost two
+/// allocations each time.
+struct Content_scratch {
+  mpz_t g, t;
+  Content_scratch() { mpz_init(g); mpz_init(t); }
+  ~Content_scratch() { mpz_clear(g); mpz_clear(t); }
+  Content_scratch(const Content_scratch&) = delete;
+  Content_scratch& operator=(const Content_scratch&) = delete;
+};
+
+/// The gcd of the integers, 0 if all are zero, valid until the next call in this thread: the
+/// power of two they share, times the gcd of their quotients by it, which is odd, taken from
+/// the one that is odd (conic coefficients from sites with dyadic coordinates carry high
+/// powers of two in all but a few): mostly 1 after one more.
+inline mpz_srcptr content(const Integer_conic_coefficients& z) {
+  static thread_local Content_scratch s;
+  int first = -1;
+  mp_bitcnt_t twos = 0;
+  for (int i = 0; i < 6; ++i)
+    if (mpz_sgn(z[i].mpz()) != 0 && (first < 0 || mpz_scan1(z[i].mpz(), 0) < twos)) {
+      first = i;
+      twos = mpz_scan1(z[i].mpz(), 0);
+    }
+  mpz_set_ui(s.g, 0);
+  if (first < 0) return s.g;
+  mpz_tdiv_q_2exp(s.g, z[first].mpz(), twos);
+  mpz_abs(s.g, s.g);
+  for (int i = 0; i < 6 && mpz_cmp_ui(s.g, 1) != 0; ++i) {
+    if (i == first || mpz_sgn(z[i].mpz()) == 0) continue;
+    mpz_tdiv_q_2exp(s.t, z[i].mpz(), twos);
+    mpz_gcd(s.g, s.g, s.t);
   }
-  if (mpz_sgn(g.mpz()) != 0)
-    for (Gmpz& x : r) mpz_divexact(x.mpz(), x.mpz(), g.mpz());
+  mpz_mul_2exp(s.g, s.g, twos);
+  return s.g;
+}
+
+/// The integers divided by their gcd, which is positive: the signs stay.
+inline Integer_conic_coefficients primitive(const Integer_conic_coefficients& z) {
+  const mpz_srcptr g = content(z);
+  if (mpz_cmp_ui(g, 1) <= 0) return z;
+  Integer_conic_coefficients r; // each with its own representation, written in place
+  for (int i = 0; i < 6; ++i) mpz_divexact(r[i].mpz(), z[i].mpz(), g);
+  return r;
 }
 
 /// Rational conic coefficients as p / d, with integers p and d > 0 (the lcm of the
@@ -54,9 +89,7 @@ inline Scaled_integer_conic scaled_integer_conic(const std::array<Gmpq, 6>& q) {
 /// resulting numerators: the same curve always gives the same integers (the arrangement
 /// kernels cache curve analyses by polynomial).
 inline Integer_conic_coefficients primitive_integer_coefficients(const std::array<Gmpq, 6>& q) {
-  Integer_conic_coefficients r = scaled_integer_conic(q).p;
-  make_primitive(r);
-  return r;
+  return primitive(scaled_integer_conic(q).p);
 }
 
 /// The primitive integer coefficients of u - v, a positive multiple of it:
@@ -74,8 +107,7 @@ inline Integer_conic_coefficients primitive_difference(const Scaled_integer_coni
     else mpz_mul(r[i].mpz(), u.p[i].mpz(), mu.mpz());
     mpz_submul(r[i].mpz(), v.p[i].mpz(), mv.mpz());
   }
-  make_primitive(r);
-  return r;
+  return primitive(r);
 }
 
 template <class FT>

@@ -6,6 +6,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
@@ -86,6 +87,7 @@ public:
     std::size_t n = n_;
     while (n > 0 && c_[n - 1].inf() == 0 && c_[n - 1].sup() == 0) --n;
     std::vector<Interval> r;
+    r.reserve(n);
     for (std::size_t i = 0; i < n; ++i) r.push_back(safe(c_[i]));
     return r;
   }
@@ -166,17 +168,15 @@ inline Sign sign_at(const Polynomial_1& p, const Rational& x) {
 class Conic_2 {
 public:
   explicit Conic_2(std::array<Integer, 6> k) : k_(std::move(k)) {
-    Integer g(0);
-    for (const Integer& z : k_) {
-      mpz_gcd(g.mpz(), g.mpz(), z.mpz());
-      if (mpz_cmp_ui(g.mpz(), 1) == 0) break; // (the callers' coefficients are mostly primitive)
-    }
-    CGAL_precondition(g != 0);
+    const mpz_srcptr content = internal::content(k_);
+    CGAL_precondition(mpz_sgn(content) != 0);
     int first = 0;
     while (is_zero(k_[first])) ++first;
-    if (is_negative(k_[first])) g = -g;
-    if (g != 1)
+    if (is_negative(k_[first]) || mpz_cmp_ui(content, 1) != 0) {
+      Integer g(content);
+      if (is_negative(k_[first])) g = -g;
       for (Integer& z : k_) z /= g;
+    }
     // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
     // and no overflow of doubles for huge coefficients).
     const long top = max_bit_length(k_);
