@@ -9,13 +9,14 @@
 #include <CGAL/Arr_observer.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
 
+#include <boost/container/flat_map.hpp>
+#include <boost/container/flat_set.hpp>
+#include <boost/container/small_vector.hpp>
 #include <boost/functional/hash.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <map>
-#include <set>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -150,7 +151,7 @@ public:
                                        boost::optional<Face_const_handle>* face = nullptr) const {
     if (this->box_.has_on_unbounded_side(p))
       throw Anisotropic_Voronoi_2::Invalid_site_error("point outside the box");
-    std::set<Face_handle> start;
+    Face_set start;
     for (std::size_t i : near) start.insert(observer_.anchor.at(i));
     const typename Base::Location::Type obj =
         this->locate_exact(p, Local_point_location(*this->arr_, start, *this->pl_, &stats_.near_walks));
@@ -162,9 +163,19 @@ public:
   }
 
 private:
-  typedef std::map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
-  typedef Anisotropic_Voronoi_2::internal::Local_point_location<Base_arrangement,
-                                                                typename Base::Point_location>
+  // The sets and maps an insertion works with hold a few dozen entries: sorted small vectors,
+  // which allocate nothing at that size.
+  template <class T, std::size_t N>
+  using Small = boost::container::small_vector<T, N>;
+  template <class T, std::size_t N = 16>
+  using Set = boost::container::flat_set<T, std::less<T>, Small<T, N>>;
+  template <class K1, class T, std::size_t N = 32>
+  using Map = boost::container::flat_map<K1, T, std::less<K1>, Small<std::pair<K1, T>, N>>;
+  typedef Set<Face_handle> Face_set;
+  typedef Small<Interval_box, 4> Part_boxes;
+  typedef Map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
+  typedef Anisotropic_Voronoi_2::internal::Local_point_location<
+      Base_arrangement, typename Base::Point_location, Face_set>
       Local_point_location;
   typedef typename Backend::Integer_coefficients Integer_coefficients;
   typedef Anisotropic_Voronoi_2::internal::Interval_conic Interval_conic;
@@ -184,7 +195,7 @@ private:
   };
 
   // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
-  typedef std::unordered_map<const void*, std::size_t> On_bisector;
+  typedef Map<const void*, std::size_t> On_bisector;
 
   // What the local overlay of an owner u of G found, for the owners after it. On an edge
   // between faces of u and w, d_s - d_u and d_s - d_w vanish at the same points (the pencil
@@ -192,8 +203,10 @@ private:
   // from u's instead of intersecting the curves again. An edge is `complete` for u when
   // every point of it where d_s = d_u is one of its ends, and these ends are `cut` for u.
   struct Pencil {
-    std::unordered_map<const void*, std::size_t> complete; // both halfedges of an edge -> u
-    std::unordered_multimap<const void*, std::size_t> cut;  // vertex -> u
+    Map<const void*, std::size_t> complete; // both halfedges of an edge -> u
+    boost::container::flat_multimap<const void*, std::size_t, std::less<const void*>,
+                                    Small<std::pair<const void*, std::size_t>, 16>>
+        cut; // vertex -> u
     bool is_cut(Vertex_handle v, std::size_t u) const {
       const auto r = cut.equal_range(&*v);
       return std::any_of(r.first, r.second, [u](const auto& c) { return c.second == u; });
@@ -209,14 +222,14 @@ private:
   // held the site when it was inserted, or the part of it that a split kept, or the face it
   // merged into (and reanchor() moves it off faces that other sites take).
   struct Split_observer : Arr_observer<Base_arrangement> {
-    std::set<Face_handle>* searched = nullptr; // G, and the faces it splits into
-    std::set<Face_handle>* holding = nullptr;  // the faces that held s, and those they split into
-    std::set<Face_handle>* touched = nullptr;
+    Face_set* searched = nullptr; // G, and the faces it splits into
+    Face_set* holding = nullptr;  // the faces that held s, and those they split into
+    Face_set* touched = nullptr;
     On_bisector* on_bisector = nullptr;
     Pencil* pencil = nullptr;
     std::size_t owner = 0;
     std::vector<Halfedge_handle> fresh;
-    std::set<Vertex_handle> created; // the vertices created since it was last cleared
+    Set<Vertex_handle> created; // the vertices created since it was last cleared
     std::vector<Face_handle> anchor;                           // by site
     std::map<const void*, std::vector<std::size_t>> anchored; // the sites a face is anchor of
     void add_anchor(Face_handle f) { // of the next site
@@ -229,7 +242,7 @@ private:
       anchored[&*f].push_back(i);
     }
     void before_merge_face(Face_handle f1, Face_handle f2, Halfedge_handle) override {
-      for (std::set<Face_handle>* faces : {searched, holding, touched})
+      for (Face_set* faces : {searched, holding, touched})
         if (faces && faces->erase(f2)) faces->insert(f1);
       const auto it = anchored.find(&*f2); // f1 remains, f2 is deleted
       if (it == anchored.end()) return;
@@ -251,8 +264,9 @@ private:
       if (pencil) { // both pieces stay complete; the new vertex is no cut (none is inside)
         const auto it = pencil->complete.find(&*e1);
         if (it != pencil->complete.end()) {
-          pencil->complete[&*e2] = it->second;
-          pencil->complete[&*e2->twin()] = it->second;
+          const std::size_t u = it->second; // (inserting moves the entries)
+          pencil->complete[&*e2] = u;
+          pencil->complete[&*e2->twin()] = u;
         }
       }
       if (!on_bisector) return;
@@ -309,20 +323,19 @@ private:
     };
     Clock::time_point t = Clock::now();
     // Step 1: the faces G that f may meet.
-    std::set<Face_handle> searched;
-    std::deque<Face_handle> queue;
-    std::set<Face_handle> start; // near, else the last site, where mesh-like sequences go on
+    Face_set searched;
+    Small<Face_handle, 32> queue; // (breadth first: the faces from queue[next] on are to visit)
+    Face_set start; // near, else the last site, where mesh-like sequences go on
     for (std::size_t i : near) start.insert(observer_.anchor.at(i)); // (nothing changed yet)
     if (start.empty() && n > 0) start.insert(observer_.anchor.back());
     const Local_point_location near_start(*this->arr_, start, *this->pl_, &stats_.walks);
-    std::set<Face_handle> holding;
+    Face_set holding;
     for (Face_handle g : faces_at(s, hint, near_start)) {
       holding.insert(g);
       if (searched.insert(g).second) queue.push_back(g);
     }
-    while (!queue.empty()) {
-      const Face_handle g = queue.front();
-      queue.pop_front();
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      const Face_handle g = queue[next];
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
         const Face_handle g2 = h->twin()->face();
         if (!g2->is_unbounded() && !searched.count(g2) && may_be_nearer(ps, h) &&
@@ -335,7 +348,7 @@ private:
 
     // Step 2: overlay. For each owner u in G, the bisector of s and u in a box around u's
     // faces of G: then d_s - d_u has one sign on every face that G splits into.
-    std::map<std::size_t, Interval_box> around;
+    Map<std::size_t, Interval_box, 16> around;
     for (Face_handle g : searched) {
       if (!this->has_owner(g)) continue;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
@@ -345,7 +358,7 @@ private:
         else it->second = it->second.join(b);
       });
     }
-    std::set<Face_handle> touched;
+    Face_set touched;
     On_bisector on_bisector;
     Pencil pencil;
     const Local_point_location local(*this->arr_, searched, *this->pl_, &stats_.walks);
@@ -367,7 +380,7 @@ private:
       for (const auto& ub : around) {
         observer_.owner = ub.first;
         observer_.fresh.clear();
-        const Bisector& b = bisector(ps, ub.first);
+        const Bisector& b = bisector(ps.index, ub.first);
         bool isolated_points = false, done = false;
         std::vector<Arr_curve_2> curves;
         if (overlay_ == Overlay::local) {
@@ -387,7 +400,7 @@ private:
         // Its pieces inside faces of other owners are redundant (d_s - d_w keeps one sign
         // across them, w's own bisector with s splits w's faces): removed now, the bisectors
         // inserted next do not meet them.
-        std::set<Halfedge_handle> foreign;
+        Set<Halfedge_handle> foreign;
         for (Halfedge_handle h : observer_.fresh)
           if (has_one_owner(h) && this->owner(h->face()) != ub.first)
             foreign.insert(&*h < &*h->twin() ? h : h->twin());
@@ -407,7 +420,7 @@ private:
       return this->edge_sign(ps, h, g, cache);
     };
     std::vector<Face_handle> f;
-    std::set<Face_handle> in_f;
+    Face_set in_f;
     // s is in one of the faces that held it before the overlay, split or not.
     const Local_point_location near_s(*this->arr_, holding, *this->pl_, &stats_.walks);
     for (Face_handle g : faces_at(s, boost::none, near_s))
@@ -465,19 +478,18 @@ private:
     for (auto it = g->inner_ccbs_begin(); it != g->inner_ccbs_end(); ++it) ccb(*it);
   }
 
-  // d_a^2 - d_u^2, for a later site a than u (a.index > u). An insertion asks for the same
-  // few bisectors at every edge and vertex it looks at, and for those of neighbouring sites
-  // again in the next insertions: they are kept for good, those of the site being inserted
-  // apart until the insertion succeeds.
-  const Bisector& bisector(const Paraboloid& a, std::size_t u) const {
-    CGAL_precondition(a.index > u);
-    Bisector_cache& cache = a.index == this->sites_.size() ? new_bisectors_ : bisectors_;
-    const auto key = std::make_pair(a.index, u);
+  // d_a^2 - d_u^2, for sites a > u (a may be the site being inserted). An insertion asks
+  // for the same few bisectors at every edge and vertex it looks at, and for those of
+  // neighbouring sites again in the next insertions: they are kept for good, those of the
+  // site being inserted apart until the insertion succeeds.
+  const Bisector& bisector(std::size_t a, std::size_t u) const {
+    CGAL_precondition(a > u);
+    Bisector_cache& cache = a == this->sites_.size() ? new_bisectors_ : bisectors_;
+    const auto key = std::make_pair(a, u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const Interval_conic &da = squared_distance_of(a.index).intervals,
-                         &du = squared_distance_of(u).intervals;
-    Bisector b{a.index, u, {}, boost::none};
+    const Interval_conic &da = squared_distance_of(a).intervals, &du = squared_distance_of(u).intervals;
+    Bisector b{a, u, {}, boost::none};
     for (int i = 0; i < 6; ++i) b.intervals[i] = da[i] - du[i];
     return cache.emplace(key, std::move(b)).first->second;
   }
@@ -503,7 +515,7 @@ private:
       return nullptr;
     const std::size_t a = (std::max)(this->owner(f), this->owner(g)),
                       u = (std::min)(this->owner(f), this->owner(g));
-    return &bisector(Paraboloid{a, this->sites_[a], this->box_}, u);
+    return &bisector(a, u);
   }
 
   // A certified box around the edge of h, given its bisector e (edge_bisector(h)).
@@ -527,7 +539,7 @@ private:
   // d_s^2 - d_owner^2 is positive on the part of the edge's box near its bisector)
   bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h) const {
     if (!this->has_owner(h->face())) return true;
-    const Interval_conic& g = bisector(ps, this->owner(h->face())).intervals;
+    const Interval_conic& g = bisector(ps.index, this->owner(h->face())).intervals;
     // Certainly nearer at an end, as at the vertices that s takes: no need to look along the
     // edge (which would halve its box down to the full depth to say so).
     for (Vertex_handle v : {h->source(), h->target()}) {
@@ -575,7 +587,7 @@ private:
     const auto key = std::make_pair(static_cast<const void*>(&*v), u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const Bisector& f = bisector(ps, u);
+    const Bisector& f = bisector(ps.index, u);
     const auto p = this->backend().to_interval(v->point());
     const Interval r = Anisotropic_Voronoi_2::internal::evaluate(f.intervals, Interval_box{p[0], p[1]});
     Sign sg = ZERO;
@@ -645,7 +657,7 @@ private:
   // With `pencil`, the cuts on edges that an earlier owner completed are taken from it, and
   // what this one completes is recorded there.
   bool overlay_locally(const Paraboloid& ps, std::size_t u, const std::vector<Arr_curve_2>& curves,
-                       const std::set<Face_handle>& searched, Pencil* pencil) {
+                       const Face_set& searched, Pencil* pencil) {
     const auto& tr = *this->traits_;
     const auto equal = tr.equal_2_object();
     const auto left_end = tr.construct_min_vertex_2_object();
@@ -653,7 +665,8 @@ private:
     auto ours = [&](Face_handle f) {
       return this->has_owner(f) && this->owner(f) == u && searched.count(f) > 0;
     };
-    std::vector<Halfedge_handle> boundary;
+    // (small vectors: an insertion overlays a few bisectors, each with a few cuts and pieces)
+    Small<Halfedge_handle, 32> boundary;
     for (Face_handle g : searched) {
       if (!ours(g)) continue;
       if (g->number_of_isolated_vertices() > 0) return false;
@@ -661,9 +674,9 @@ private:
     }
     // The edges the bisector may cross: it keeps one sign near the others. One halving is
     // enough: a deeper test cost more than the exact intersections it saved.
-    const Bisector& b = bisector(ps, u);
-    std::vector<Cut> cuts;
-    std::vector<std::vector<int>> on_curve(curves.size());
+    const Bisector& b = bisector(ps.index, u);
+    Small<Cut, 8> cuts;
+    Small<Small<int, 4>, 4> on_curve(curves.size());
     // Adds a cut on the part i (false if it contradicts one found before).
     auto add_cut = [&](const Cut& cut, std::size_t i) {
       int k = 0;
@@ -677,8 +690,8 @@ private:
         on_curve[i].push_back(k);
       return true;
     };
-    std::vector<Halfedge_handle> crossed;
-    std::vector<Interval_box> part_boxes;
+    Small<Halfedge_handle, 16> crossed;
+    Part_boxes part_boxes;
     for (Halfedge_handle h : boundary) {
       const Face_handle t = h->twin()->face();
       if (ours(t)) return false; // (not left by insert())
@@ -688,7 +701,7 @@ private:
       if (pencil && this->has_owner(t)) { // (t is in G: the faces out of it were skipped)
         const auto it = pencil->complete.find(&*h);
         if (it != pencil->complete.end() && it->second == this->owner(t)) {
-          std::vector<std::pair<Vertex_handle, int>> ends; // the cuts, by part
+          Small<std::pair<Vertex_handle, int>, 2> ends; // the cuts, by part
           for (Vertex_handle v : {h->source(), h->target()})
             if (pencil->is_cut(v, it->second))
               ends.emplace_back(v, part_through(b, curves, v, part_boxes));
@@ -706,7 +719,7 @@ private:
         crossed.push_back(h);
     }
     typedef std::pair<Arr_point_2, typename Base::Envelope_traits::Multiplicity> Crossing;
-    typedef std::vector<boost::variant<Crossing, Arr_curve_2>> Intersections;
+    typedef Small<boost::variant<Crossing, Arr_curve_2>, 4> Intersections;
     // The parts meet only at common ends, unless the bisector is a pair of crossing lines.
     for (std::size_t i = 0; i < curves.size(); ++i)
       for (std::size_t j = i + 1; j < curves.size(); ++j) {
@@ -736,9 +749,9 @@ private:
     }
     // The pieces, and the face each enters at a cut.
     const auto compare_xy = tr.compare_xy_2_object();
-    std::vector<Piece> pieces;
+    Small<Piece, 8> pieces;
     for (std::size_t i = 0; i < curves.size(); ++i) {
-      std::vector<int>& on = on_curve[i];
+      Small<int, 4>& on = on_curve[i];
       std::sort(on.begin(), on.end(), [&](int a, int c) {
         return compare_xy(cuts[a].point, cuts[c].point) == SMALLER;
       });
@@ -801,22 +814,22 @@ private:
     // to right along each edge), then insert these pieces, each once one of its ends has a
     // vertex.
     Base_arrangement& arr = *this->arr_;
-    std::vector<bool> used(cuts.size(), false);
+    Small<bool, 8> used(cuts.size(), false);
     for (const Piece& p : pieces)
       if (p.inside == 1)
         for (int k : {p.left, p.right})
           if (k >= 0) used[k] = true;
     if (pencil) { // the edges with no cut inside that stays a point are complete
-      std::set<const void*> partial;
+      Small<const void*, 8> partial;
       for (std::size_t k = 0; k < cuts.size(); ++k)
         if (!used[k] && !cuts[k].vertex)
-          for (Halfedge_handle h : {cuts[k].edge, cuts[k].edge->twin()}) partial.insert(&*h);
+          for (Halfedge_handle h : {cuts[k].edge, cuts[k].edge->twin()}) partial.push_back(&*h);
       for (Halfedge_handle h : boundary)
-        if (!partial.count(&*h))
+        if (std::find(partial.begin(), partial.end(), &*h) == partial.end())
           for (Halfedge_handle e : {h, h->twin()}) pencil->complete[&*e] = u;
     }
-    std::vector<Vertex_handle> at(cuts.size());
-    std::map<const void*, std::vector<int>> by_edge;
+    Small<Vertex_handle, 8> at(cuts.size());
+    Small<std::pair<Halfedge_handle, int>, 8> by_edge; // the edge, left to right, and the cut
     for (std::size_t k = 0; k < cuts.size(); ++k) {
       if (!used[k]) continue;
       if (cuts[k].vertex) {
@@ -824,23 +837,25 @@ private:
         continue;
       }
       const Halfedge_handle h = cuts[k].edge;
-      by_edge[&*(h->direction() == ARR_LEFT_TO_RIGHT ? h : h->twin())].push_back(int(k));
+      by_edge.emplace_back(h->direction() == ARR_LEFT_TO_RIGHT ? h : h->twin(), int(k));
     }
-    for (auto& ek : by_edge) {
-      const Halfedge_handle h = cuts[ek.second.front()].edge;
-      Halfedge_handle e = h->direction() == ARR_LEFT_TO_RIGHT ? h : h->twin();
-      std::sort(ek.second.begin(), ek.second.end(), [&](int a, int c) {
-        return compare_xy(cuts[a].point, cuts[c].point) == SMALLER;
-      });
-      for (int k : ek.second) {
+    // by edge, and along each edge from left to right
+    std::sort(by_edge.begin(), by_edge.end(), [&](const auto& a, const auto& c) {
+      if (a.first != c.first) return &*a.first < &*c.first;
+      return compare_xy(cuts[a.second].point, cuts[c.second].point) == SMALLER;
+    });
+    for (std::size_t i = 0; i < by_edge.size();) {
+      const Halfedge_handle edge = by_edge[i].first;
+      for (Halfedge_handle e = edge; i < by_edge.size() && by_edge[i].first == edge; ++i) {
+        const int k = by_edge[i].second;
         Arr_curve_2 c1, c2;
         tr.split_2_object()(e->curve(), cuts[k].point, c1, c2);
         e = arr.split_edge(e, c1, c2);
         at[k] = e->target();
-        e = e->next();
+        e = e->next(); // the part right of the cut
       }
     }
-    std::vector<std::pair<Arr_point_2, Vertex_handle>> joints;
+    Small<std::pair<Arr_point_2, Vertex_handle>, 4> joints;
     auto vertex_at = [&](const Piece& p, bool left) -> boost::optional<Vertex_handle> {
       const int k = left ? p.left : p.right;
       if (k >= 0) return at[k];
@@ -849,7 +864,7 @@ private:
         if (equal(j.first, e)) return j.second;
       return boost::none;
     };
-    std::vector<bool> done(pieces.size(), false);
+    Small<bool, 8> done(pieces.size(), false);
     for (bool progress = true; progress;) {
       progress = false;
       for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -884,7 +899,7 @@ private:
   // on b inside the clipping slab: the only part whose box meets v's, or -1 if not certain.
   // `boxes` keeps the parts' boxes from call to call.
   int part_through(const Bisector& b, const std::vector<Arr_curve_2>& curves, Vertex_handle v,
-                   std::vector<Interval_box>& boxes) const {
+                   Part_boxes& boxes) const {
     if (curves.size() == 1) return 0;
     const auto& tr = *this->traits_;
     auto box = [this](const Arr_point_2& p) {
@@ -978,8 +993,8 @@ private:
   }
 
   // Removes the edges with one owner on both sides among the faces the insertion touched.
-  void remove_redundant(const std::set<Face_handle>& searched, const std::set<Face_handle>& touched) {
-    std::set<Halfedge_handle> edges;
+  void remove_redundant(const Face_set& searched, const Face_set& touched) {
+    Set<Halfedge_handle> edges;
     auto collect = [&](Face_handle g) {
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
         if (has_one_owner(h)) edges.insert(&*h < &*h->twin() ? h : h->twin());
@@ -992,10 +1007,10 @@ private:
 
   // Removes the edges (one halfedge of each), with the vertices this leaves isolated, and
   // merges the edges at a vertex of degree two when they form one curve.
-  void remove_edges(const std::set<Halfedge_handle>& edges) {
+  void remove_edges(const Set<Halfedge_handle>& edges) {
     Base_arrangement& arr = *this->arr_;
     // remove_edge() also removes the ends it leaves isolated; track the ends that survive.
-    std::set<Vertex_handle> ends;
+    Set<Vertex_handle> ends;
     for (Halfedge_handle e : edges) {
       for (Vertex_handle v : {e->source(), e->target()}) {
         if (v->degree() == 1) ends.erase(v);

@@ -8,9 +8,10 @@
 
 #include <CGAL/Arr_point_location_result.h>
 
+#include <boost/container/flat_set.hpp>
+#include <boost/container/small_vector.hpp>
+
 #include <cstddef>
-#include <set>
-#include <vector>
 
 namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
@@ -25,9 +26,10 @@ namespace internal {
  * of its ends and p is below it: a ray through a vertex then counts the arcs that leave it
  * to the right, which is right whether the boundary crosses the ray there or only touches it;
  * vertical arcs count for nothing, and an arc with the face on both sides counts twice. All
- * tests are the arrangement traits' exact predicates.
+ * tests are the arrangement traits' exact predicates. `Face_set` is a sorted range of
+ * `Arrangement::Face_handle`.
  */
-template <class Arrangement, class Fallback>
+template <class Arrangement, class Fallback, class Face_set>
 class Local_point_location {
   typedef Arr_point_location_result<Arrangement> Result;
   typedef typename Arrangement::Face_handle Face_handle;
@@ -41,16 +43,18 @@ public:
 
   /// `candidates` is read at every call (it may grow between calls); `fallbacks`, if given,
   /// counts the calls that the fallback answered.
-  Local_point_location(const Arrangement& arr, const std::set<Face_handle>& candidates,
+  Local_point_location(const Arrangement& arr, const Face_set& candidates,
                        const Fallback& fallback, std::size_t* fallbacks = nullptr,
                        std::size_t max_extra_faces = 32)
     : arr_(arr), candidates_(candidates), fallback_(fallback), fallbacks_(fallbacks),
       max_extra_(max_extra_faces) {}
 
   result_type locate(const Point_2& p) const {
-    std::set<Face_const_handle> seen(candidates_.begin(), candidates_.end());
+    boost::container::flat_set<Face_const_handle, std::less<Face_const_handle>,
+                               boost::container::small_vector<Face_const_handle, 64>>
+        seen(candidates_.begin(), candidates_.end());
     const std::size_t limit = seen.size() + max_extra_;
-    std::vector<Face_const_handle> ring(seen.begin(), seen.end()), next;
+    boost::container::small_vector<Face_const_handle, 32> ring(seen.begin(), seen.end()), next;
     while (!ring.empty()) {
       for (Face_const_handle f : ring) {
         result_type r;
@@ -121,7 +125,7 @@ private:
   }
 
   const Arrangement& arr_;
-  const std::set<Face_handle>& candidates_;
+  const Face_set& candidates_;
   const Fallback& fallback_;
   std::size_t* fallbacks_;
   std::size_t max_extra_;

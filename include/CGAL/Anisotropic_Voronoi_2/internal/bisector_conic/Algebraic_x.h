@@ -33,6 +33,7 @@ static_assert(std::is_same<Algebraic_kernel::Bound, Rational>::value, "rational 
 inline std::vector<Interval> scaled_intervals(const Polynomial_1& p) {
   std::vector<Interval> r;
   if (is_zero(p)) return r;
+  r.reserve(p.degree() + 1);
   const long top = max_bit_length(p);
   for (const Integer& z : p) r.push_back(scaled_interval(z, top));
   return r;
@@ -272,6 +273,7 @@ inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, do
   if (v.size() < 2 || !(lo <= hi)) return false;
   const Upward_rounding upward; // once for all the evaluations
   std::vector<Interval> dv;
+  dv.reserve(v.size() - 1);
   for (std::size_t i = 1; i < v.size(); ++i) dv.push_back(double(i) * v[i]);
   struct Piece { double a, b; Sign sa, sb; };
   const Sign slo = certified_sign(v, lo), shi = certified_sign(v, hi);
@@ -356,6 +358,7 @@ bool certified_roots(const std::vector<Interval>& v, const Algebraic_x& lo, cons
                      Make make, std::vector<std::pair<Algebraic_x, int>>& r, Known known = {}) {
   if (Bisector_conic_filter::exact_only()) return false;
   std::vector<std::tuple<double, double, Sign>> brackets;
+  brackets.reserve(v.size()); // (at most the degree)
   const double a = lo.interval.inf(), b = hi.interval.sup();
   const double margin = 1e-9 * (std::abs(a) + std::abs(b)) + 1e-300;
   if (!certified_simple_roots(v, a - margin, b + margin, brackets)) return false;
