@@ -255,10 +255,10 @@ template <class B>
 void expect_integer_entry_points_agree() {
   const B b{};
   const auto equal = b.arr_traits().equal_2_object();
-  const std::vector<Conic> conics = {{1, 0, 1, -4, -4, 7},  {1, 1, -1, -6, 2, 3},
-                                     {1, 0, -1, 0, 0, 0},   {0, 0, 0, 1, -2, 1},
-                                     {1, 0, 0, -4, -1, 4},  {1, 0, 1, -2, -2, 2},
-                                     {FT(1, 3), FT(2, 7), FT(5, 2), FT(-3, 4), FT(-9, 5), FT(1, 10)}};
+  const std::vector<Conic> conics = {
+      {1, 0, 1, -4, -4, 7}, {1, 1, -1, -6, 2, 3}, {1, 0, -1, 0, 0, 0}, {0, 0, 0, 1, -2, 1},
+      {1, 0, 0, -4, -1, 4}, {1, 0, 1, -2, -2, 2},
+      {FT(1, 3), FT(2, 7), FT(5, 2), FT(-3, 4), FT(-9, 5), FT(1, 10)}};
   std::mt19937 rng(4);
   for (const Conic& c : conics) {
     AV::internal::Integer_conic_coefficients z = AV::internal::primitive_integer_coefficients(c);
@@ -272,8 +272,9 @@ void expect_integer_entry_points_agree() {
       const auto *cp = boost::get<typename B::X_monotone_curve_2>(&p[i]),
                  *cq = boost::get<typename B::X_monotone_curve_2>(&q[i]);
       ASSERT_EQ(cp == nullptr, cq == nullptr);
+      typedef typename B::Point_2 P;
       if (cp) EXPECT_TRUE(equal(*cp, *cq));
-      else EXPECT_TRUE(equal(boost::get<typename B::Point_2>(p[i]), boost::get<typename B::Point_2>(q[i])));
+      else EXPECT_TRUE(equal(boost::get<P>(p[i]), boost::get<P>(q[i])));
     }
     for (int j = 0; j < 20; ++j) {
       const typename B::Point_2 at = b.point(FT(int(rng() % 41), 10), FT(int(rng() % 41), 10));

@@ -160,7 +160,8 @@ TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
     EXPECT_EQ(CGAL::Gmpz(AV::internal::content(z)), 1);
     for (int j = 0; j < 5; ++j) { // and the same signs at points
       const FT x = random_rational(), y = random_rational();
-      const FT f = diff[0] * x * x + diff[1] * x * y + diff[2] * y * y + diff[3] * x + diff[4] * y + diff[5];
+      const FT f = diff[0] * x * x + diff[1] * x * y + diff[2] * y * y + diff[3] * x +
+                   diff[4] * y + diff[5];
       const FT g = FT(z[0]) * x * x + FT(z[1]) * x * y + FT(z[2]) * y * y + FT(z[3]) * x +
                    FT(z[4]) * y + FT(z[5]);
       EXPECT_EQ(CGAL::sign(g), CGAL::sign(f));

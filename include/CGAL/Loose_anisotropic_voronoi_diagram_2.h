@@ -488,7 +488,8 @@ private:
     const auto key = std::make_pair(a, u);
     auto it = cache.find(key);
     if (it != cache.end()) return it->second;
-    const Interval_conic &da = squared_distance_of(a).intervals, &du = squared_distance_of(u).intervals;
+    const Interval_conic &da = squared_distance_of(a).intervals,
+                         &du = squared_distance_of(u).intervals;
     Bisector b{a, u, {}, boost::none};
     for (int i = 0; i < 6; ++i) b.intervals[i] = da[i] - du[i];
     return cache.emplace(key, std::move(b)).first->second;

@@ -293,7 +293,8 @@ private:
   }
 
   template <class OutputIterator>
-  OutputIterator clip(const std::array<Rational, 6>& q, const Box_2& box, OutputIterator out) const {
+  OutputIterator clip(const std::array<Rational, 6>& q, const Box_2& box,
+                      OutputIterator out) const {
     const Rat_box b = rat_box(box);
     if (is_zero(q[0]) && is_zero(q[1]) && is_zero(q[2])) {
       if (!is_zero(q[3]) || !is_zero(q[4]))

@@ -112,7 +112,8 @@ inline Integer_conic_coefficients primitive_difference(const Scaled_integer_coni
 
 template <class FT>
 std::array<Gmpq, 6> to_gmpq(const std::array<FT, 6>& c) {
-  return {{to_gmpq(c[0]), to_gmpq(c[1]), to_gmpq(c[2]), to_gmpq(c[3]), to_gmpq(c[4]), to_gmpq(c[5])}};
+  return {{to_gmpq(c[0]), to_gmpq(c[1]), to_gmpq(c[2]), to_gmpq(c[3]), to_gmpq(c[4]),
+           to_gmpq(c[5])}};
 }
 template <class FT>
 Integer_conic_coefficients primitive_integer_coefficients(const std::array<FT, 6>& c) {
