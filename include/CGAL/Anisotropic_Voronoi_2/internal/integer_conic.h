@@ -100,12 +100,14 @@ inline Integer_conic_coefficients primitive_difference(const Scaled_integer_coni
   mpz_gcd(g.mpz(), u.d.mpz(), v.d.mpz());
   mpz_divexact(mu.mpz(), v.d.mpz(), g.mpz());
   mpz_divexact(mv.mpz(), u.d.mpz(), g.mpz());
-  const bool unit_u = mpz_cmp_ui(mu.mpz(), 1) == 0; // (dyadic inputs: one of the two is 1)
+  // (for powers of two, as from doubles, one of the multipliers is 1)
+  const bool unit_u = mpz_cmp_ui(mu.mpz(), 1) == 0, unit_v = mpz_cmp_ui(mv.mpz(), 1) == 0;
   Integer_conic_coefficients r;
   for (int i = 0; i < 6; ++i) {
     if (unit_u) mpz_set(r[i].mpz(), u.p[i].mpz());
     else mpz_mul(r[i].mpz(), u.p[i].mpz(), mu.mpz());
-    mpz_submul(r[i].mpz(), v.p[i].mpz(), mv.mpz());
+    if (unit_v) mpz_sub(r[i].mpz(), r[i].mpz(), v.p[i].mpz());
+    else mpz_submul(r[i].mpz(), v.p[i].mpz(), mv.mpz());
   }
   return primitive(r);
 }

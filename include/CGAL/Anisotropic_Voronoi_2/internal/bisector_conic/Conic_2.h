@@ -172,9 +172,10 @@ public:
     CGAL_precondition(mpz_sgn(content) != 0);
     int first = 0;
     while (is_zero(k_[first])) ++first;
-    if (is_negative(k_[first]) || mpz_cmp_ui(content, 1) != 0) {
+    const bool negative = is_negative(k_[first]);
+    if (negative || mpz_cmp_ui(content, 1) != 0) { // (mostly primitive and positive already)
       Integer g(content);
-      if (is_negative(k_[first])) g = -g;
+      if (negative) g = -g;
       for (Integer& z : k_) z /= g;
     }
     // Scaled by a power of two that brings the largest coefficient near 1 (the same curve,
