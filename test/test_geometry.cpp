@@ -169,6 +169,38 @@ TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
   }
 }
 
+TEST(IntegerConic, SquaredDistanceAgreesWithTheTraits) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Traits tr;
+  auto random_rational = [&]() { // dyadic, decimal or with an odd denominator
+    const long n = long(rng() % 200001) - 100000;
+    const long d[] = {1L << (rng() % 50), 1000, 3 * 7 * 11, 1L << 20};
+    return FT(n) / FT(d[rng() % 4]);
+  };
+  for (int i = 0; i < 500; ++i) {
+    const Site w = i % 2 == 0 ? Site(Point(U(rng), U(rng)), random_metric(rng, 100))
+                              : Site(Point(random_rational(), random_rational()),
+                                     Metric(1 + CGAL::abs(random_rational()), random_rational() / (1 << 20),
+                                            1 + CGAL::abs(random_rational())));
+    const std::array<FT, 6> c = tr.construct_squared_distance_coefficients_2_object()(w);
+    const AV::internal::Scaled_integer_conic z = AV::internal::scaled_squared_distance(
+        w.metric.m11(), w.metric.m12(), w.metric.m22(), w.point.x(), w.point.y());
+    ASSERT_GT(z.d, 0);
+    for (int k = 0; k < 6; ++k) {
+      ASSERT_EQ(FT(z.p[k]) / FT(z.d), c[k]) << "coefficient " << k << " of site " << i;
+      // an enclosure of n / d from the integers, as tight as from the rational (one ulp)
+      const std::pair<double, double> v = AV::internal::to_interval(z.p[k].mpz(), z.d.mpz());
+      EXPECT_LE(FT(v.first), c[k]);
+      EXPECT_GE(FT(v.second), c[k]);
+      EXPECT_TRUE(v.first == v.second || std::nextafter(v.first, v.second) == v.second);
+      if (i % 2 == 0) { // dyadic
+        EXPECT_EQ(v, AV::internal::to_interval(c[k]));
+      }
+    }
+  }
+}
+
 TEST(Bisector, TieIsEqual) {
   const Site u(Point(0, 0), Metric()), v(Point(2, 0), Metric(FT(4), FT(0), FT(4)));
   // d_u = |p|, d_v = 2|p - v|: at p = (4/3, 0), 4/3 = 2 * 2/3.

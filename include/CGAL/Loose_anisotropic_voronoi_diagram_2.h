@@ -1036,10 +1036,17 @@ private:
     }
   }
 
+  // (in integers from the site's rationals: the traits' rational coefficients would cost
+  // a gcd per operation)
   static Squared_distance squared_distance(const Site_2& s) {
-    const auto c = typename Base::Geom_traits::Construct_squared_distance_coefficients_2()(s);
-    return {Anisotropic_Voronoi_2::internal::scaled_integer_conic(c),
-            Anisotropic_Voronoi_2::internal::interval_conic(c)};
+    using Anisotropic_Voronoi_2::internal::to_gmpq;
+    Squared_distance r{Anisotropic_Voronoi_2::internal::scaled_squared_distance(
+                           to_gmpq(s.metric.m11()), to_gmpq(s.metric.m12()),
+                           to_gmpq(s.metric.m22()), to_gmpq(s.point.x()), to_gmpq(s.point.y())),
+                       {}};
+    for (int i = 0; i < 6; ++i)
+      r.intervals[i] = Interval(Anisotropic_Voronoi_2::internal::to_interval(r.exact.p[i].mpz(), r.exact.d.mpz()));
+    return r;
   }
 
   std::map<Point_2, std::size_t> taken_;

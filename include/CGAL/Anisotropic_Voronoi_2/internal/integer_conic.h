@@ -21,39 +21,55 @@ Gmpq to_gmpq(const Lazy_exact_nt<ET>& q) { return Gmpq(q.exact()); }
 /// Integer coefficients of a conic (a, b, c, d, e, f of a x^2 + b xy + c y^2 + d x + e y + f).
 typedef std::array<Gmpz, 6> Integer_conic_coefficients;
 
-/// Scratch integers for content(): it runs for every conic, and fresh ones would cost two
-/// allocations each time.
-struct Content_scratch {
-  mpz_t g, t;
-  Content_scratch() { mpz_init(g); mpz_init(t); }
-  ~Content_scratch() { mpz_clear(g); mpz_clear(t); }
-  Content_scratch(const Content_scratch&) = delete;
-  Content_scratch& operator=(const Content_scratch&) = delete;
-};
-
-/// The gcd of the integers, 0 if all are zero, valid until the next call in this thread: the
+/// The gcd of the six integers at z[0..5], 0 if all are zero, into g (t is scratch): the
 /// power of two they share, times the gcd of their quotients by it, which is odd, taken from
 /// the one that is odd (conic coefficients from sites with dyadic coordinates carry high
 /// powers of two in all but a few): mostly 1 after one more.
-inline mpz_srcptr content(const Integer_conic_coefficients& z) {
-  static thread_local Content_scratch s;
+inline void content(const mpz_srcptr* z, mpz_ptr g, mpz_ptr t) {
   int first = -1;
   mp_bitcnt_t twos = 0;
   for (int i = 0; i < 6; ++i)
-    if (mpz_sgn(z[i].mpz()) != 0 && (first < 0 || mpz_scan1(z[i].mpz(), 0) < twos)) {
+    if (mpz_sgn(z[i]) != 0 && (first < 0 || mpz_scan1(z[i], 0) < twos)) {
       first = i;
-      twos = mpz_scan1(z[i].mpz(), 0);
+      twos = mpz_scan1(z[i], 0);
     }
-  mpz_set_ui(s.g, 0);
-  if (first < 0) return s.g;
-  mpz_tdiv_q_2exp(s.g, z[first].mpz(), twos);
-  mpz_abs(s.g, s.g);
-  for (int i = 0; i < 6 && mpz_cmp_ui(s.g, 1) != 0; ++i) {
-    if (i == first || mpz_sgn(z[i].mpz()) == 0) continue;
-    mpz_tdiv_q_2exp(s.t, z[i].mpz(), twos);
-    mpz_gcd(s.g, s.g, s.t);
+  mpz_set_ui(g, 0);
+  if (first < 0) return;
+  mpz_tdiv_q_2exp(g, z[first], twos);
+  mpz_abs(g, g);
+  for (int i = 0; i < 6 && mpz_cmp_ui(g, 1) != 0; ++i) {
+    if (i == first || mpz_sgn(z[i]) == 0) continue;
+    mpz_tdiv_q_2exp(t, z[i], twos);
+    mpz_gcd(g, g, t);
   }
-  mpz_mul_2exp(s.g, s.g, twos);
+  mpz_mul_2exp(g, g, twos);
+}
+
+/// Scratch integers, per thread, for the functions below: they run for every conic, and fresh
+/// ones would cost allocations each time.
+struct Integer_scratch {
+  mpz_t g, t, mu, mv, z[6];
+  Integer_scratch() {
+    for (mpz_ptr v : {g, t, mu, mv}) mpz_init(v);
+    for (mpz_ptr v : z) mpz_init(v);
+  }
+  ~Integer_scratch() {
+    for (mpz_ptr v : {g, t, mu, mv}) mpz_clear(v);
+    for (mpz_ptr v : z) mpz_clear(v);
+  }
+  Integer_scratch(const Integer_scratch&) = delete;
+  Integer_scratch& operator=(const Integer_scratch&) = delete;
+  static Integer_scratch& get() {
+    static thread_local Integer_scratch s;
+    return s;
+  }
+};
+
+/// The gcd of the integers, 0 if all are zero, valid until the next call in this thread.
+inline mpz_srcptr content(const Integer_conic_coefficients& z) {
+  Integer_scratch& s = Integer_scratch::get();
+  const mpz_srcptr zs[6] = {z[0].mpz(), z[1].mpz(), z[2].mpz(), z[3].mpz(), z[4].mpz(), z[5].mpz()};
+  content(zs, s.g, s.t);
   return s.g;
 }
 
@@ -85,6 +101,50 @@ inline Scaled_integer_conic scaled_integer_conic(const std::array<Gmpq, 6>& q) {
   return r;
 }
 
+/*!
+ * The squared distance d^2(x) = (x - w)^T M (x - w) of a site w with metric
+ * M = [m11 m12; m12 m22], scaled to integers without rational arithmetic: with M = N / D and
+ * w = (X, Y) / W (D and W the lcms of their denominators) and G = N (X, Y),
+ * D W^2 d^2 = W^2 (N11 x^2 + 2 N12 xy + N22 y^2) - 2 W (G_x x + G_y y) + G_x X + G_y Y.
+ */
+inline Scaled_integer_conic scaled_squared_distance(const Gmpq& m11, const Gmpq& m12,
+                                                    const Gmpq& m22, const Gmpq& wx,
+                                                    const Gmpq& wy) {
+  Integer_scratch& s = Integer_scratch::get();
+  mpz_ptr D = s.g, W = s.t, N11 = s.z[0], N12 = s.z[1], N22 = s.z[2], X = s.z[3], Y = s.z[4];
+  mpz_lcm(D, mpq_denref(m11.mpq()), mpq_denref(m12.mpq()));
+  mpz_lcm(D, D, mpq_denref(m22.mpq()));
+  mpz_lcm(W, mpq_denref(wx.mpq()), mpq_denref(wy.mpq()));
+  auto scaled = [](mpz_ptr r, const Gmpq& q, mpz_srcptr l) { // q l, an integer
+    mpz_divexact(r, l, mpq_denref(q.mpq()));
+    mpz_mul(r, r, mpq_numref(q.mpq()));
+  };
+  scaled(N11, m11, D);
+  scaled(N12, m12, D);
+  scaled(N22, m22, D);
+  scaled(X, wx, W);
+  scaled(Y, wy, W);
+  Scaled_integer_conic r; // each Gmpz with its own representation, written in place
+  mpz_ptr Gx = s.mu, Gy = s.mv, W2 = s.z[5];
+  mpz_mul(Gx, N11, X);
+  mpz_addmul(Gx, N12, Y);
+  mpz_mul(Gy, N12, X);
+  mpz_addmul(Gy, N22, Y);
+  mpz_mul(W2, W, W);
+  mpz_mul(r.p[0].mpz(), N11, W2);
+  mpz_mul(r.p[1].mpz(), N12, W2);
+  mpz_mul_2exp(r.p[1].mpz(), r.p[1].mpz(), 1);
+  mpz_mul(r.p[2].mpz(), N22, W2);
+  mpz_mul(r.p[3].mpz(), Gx, W);
+  mpz_mul_si(r.p[3].mpz(), r.p[3].mpz(), -2);
+  mpz_mul(r.p[4].mpz(), Gy, W);
+  mpz_mul_si(r.p[4].mpz(), r.p[4].mpz(), -2);
+  mpz_mul(r.p[5].mpz(), Gx, X);
+  mpz_addmul(r.p[5].mpz(), Gy, Y);
+  mpz_mul(r.d.mpz(), D, W2);
+  return r;
+}
+
 /// Multiplies the rationals by the lcm of their denominators and divides by the gcd of the
 /// resulting numerators: the same curve always gives the same integers (the arrangement
 /// kernels cache curve analyses by polynomial).
@@ -96,20 +156,26 @@ inline Integer_conic_coefficients primitive_integer_coefficients(const std::arra
 /// (u.p v.d - v.p u.d) / gcd(u.d, v.d), made primitive.
 inline Integer_conic_coefficients primitive_difference(const Scaled_integer_conic& u,
                                                        const Scaled_integer_conic& v) {
-  Gmpz g, mu, mv;
-  mpz_gcd(g.mpz(), u.d.mpz(), v.d.mpz());
-  mpz_divexact(mu.mpz(), v.d.mpz(), g.mpz());
-  mpz_divexact(mv.mpz(), u.d.mpz(), g.mpz());
+  Integer_scratch& s = Integer_scratch::get(); // (the result's integers are the only new ones)
+  mpz_gcd(s.g, u.d.mpz(), v.d.mpz());
+  mpz_divexact(s.mu, v.d.mpz(), s.g);
+  mpz_divexact(s.mv, u.d.mpz(), s.g);
   // (for powers of two, as from doubles, one of the multipliers is 1)
-  const bool unit_u = mpz_cmp_ui(mu.mpz(), 1) == 0, unit_v = mpz_cmp_ui(mv.mpz(), 1) == 0;
-  Integer_conic_coefficients r;
+  const bool unit_u = mpz_cmp_ui(s.mu, 1) == 0, unit_v = mpz_cmp_ui(s.mv, 1) == 0;
   for (int i = 0; i < 6; ++i) {
-    if (unit_u) mpz_set(r[i].mpz(), u.p[i].mpz());
-    else mpz_mul(r[i].mpz(), u.p[i].mpz(), mu.mpz());
-    if (unit_v) mpz_sub(r[i].mpz(), r[i].mpz(), v.p[i].mpz());
-    else mpz_submul(r[i].mpz(), v.p[i].mpz(), mv.mpz());
+    if (unit_u) mpz_set(s.z[i], u.p[i].mpz());
+    else mpz_mul(s.z[i], u.p[i].mpz(), s.mu);
+    if (unit_v) mpz_sub(s.z[i], s.z[i], v.p[i].mpz());
+    else mpz_submul(s.z[i], v.p[i].mpz(), s.mv);
   }
-  return primitive(r);
+  const mpz_srcptr zs[6] = {s.z[0], s.z[1], s.z[2], s.z[3], s.z[4], s.z[5]};
+  content(zs, s.g, s.t);
+  Integer_conic_coefficients r; // each with its own representation, written in place
+  for (int i = 0; i < 6; ++i) {
+    if (mpz_cmp_ui(s.g, 1) <= 0) mpz_set(r[i].mpz(), s.z[i]);
+    else mpz_divexact(r[i].mpz(), s.z[i], s.g);
+  }
+  return r;
 }
 
 template <class FT>

@@ -26,11 +26,24 @@ std::pair<double, double> to_interval(const NT& v) {
  * (its denominator a power of two, at most 53 bits from the numerator's first one to its last).
  * Values beyond the normal range of doubles go to CGAL's conversion.
  */
+inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d);
 inline std::pair<double, double> to_interval(const Gmpq& q) {
-  const mpz_srcptr n = mpq_numref(q.mpq()), d = mpq_denref(q.mpq());
+  return to_interval(mpq_numref(q.mpq()), mpq_denref(q.mpq()));
+}
+/// The same for n / d, d > 0, not necessarily in lowest terms.
+inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d) {
   if (mpz_sgn(n) == 0) return {0.0, 0.0};
-  const double v = mpq_get_d(q.mpq());
-  if (!(std::abs(v) >= 1e-290 && std::abs(v) <= 1e290)) return CGAL::to_interval(q);
+  mpq_t q; // (a view of n / d: mpq_get_d does not ask for lowest terms)
+  *mpq_numref(q) = *n;
+  *mpq_denref(q) = *d;
+  const double v = mpq_get_d(q);
+  if (!(std::abs(v) >= 1e-290 && std::abs(v) <= 1e290)) {
+    Gmpq r;
+    mpq_set_num(r.mpq(), n);
+    mpq_set_den(r.mpq(), d);
+    mpq_canonicalize(r.mpq());
+    return CGAL::to_interval(r);
+  }
   if (mpz_sizeinbase(n, 2) - mpz_scan1(n, 0) <= 53 && mpz_scan1(d, 0) + 1 == mpz_sizeinbase(d, 2)) return {v, v};
   const double away = std::nextafter(v, v > 0 ? std::numeric_limits<double>::infinity()
                                               : -std::numeric_limits<double>::infinity());
