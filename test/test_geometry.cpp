@@ -408,6 +408,37 @@ TEST(ArcBounds, RationalIntervalsWithoutMpfrAreTight) {
   EXPECT_GT(wide, 1000);
 }
 
+// sqrt_upward (no switch of the rounding mode): lo^2 <= x <= hi^2 exactly, with hi the
+// rounded-up root and lo the double below it, on squares of doubles (exact roots), on
+// doubles that are not squares, tiny and huge ones, and intervals reaching below 0.
+TEST(ArcBounds, SquareRootsWithoutSwitchingTheRoundingMode) {
+  namespace I = AV::internal;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::uniform_int_distribution<int> E(-1000, 1000);
+  int misses = 0, loose = 0;
+  for (int k = 0; k < 20000; ++k) {
+    double r = std::ldexp(U(rng), E(rng) / 2);
+    const double x = k % 3 == 0 ? r * r : std::ldexp(U(rng), E(rng)); // (r * r rounded: a double)
+    if (!(x > 0) || !std::isfinite(x)) continue;
+    const double below = k % 5 == 0 ? -x : x / 2;
+    I::Fast_interval s;
+    {
+      const I::Upward_rounding upward;
+      s = I::sqrt_upward(I::Fast_interval(below, x));
+    }
+    const FT hi(s.sup()), lo(s.inf());
+    if (!(hi * hi >= FT(x))) ++misses;
+    if (below > 0 && !(lo * lo <= FT(below))) ++misses;
+    if (below <= 0 && s.inf() != 0) ++misses;
+    const double exact_hi = std::sqrt(x); // to nearest: within an ulp of the rounded-up root
+    if (s.sup() != exact_hi && std::nextafter(exact_hi, 2 * exact_hi) != s.sup()) ++loose;
+  }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(loose, 0);
+  EXPECT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+}
+
 TEST(ArcBounds, NegativeOnTheCurveInsideABox) {
   using AV::internal::Interval;
   const AV::internal::Interval_conic circle = {{1, 0, 1, 0, 0, -1}};

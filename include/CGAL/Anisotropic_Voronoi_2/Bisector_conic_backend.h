@@ -85,6 +85,8 @@ public:
     std::vector<boost::variant<Point_2, X_monotone_curve_2>> parts;
     traits_.make_x_monotone_2_object()(Curve_2(std::make_shared<const Conic_2>(z), x0, y0, x1, y1),
                                        std::back_inserter(parts));
+    // A part on a side of the box is left out. Only a conic without x^2 (y^2) term can
+    // contain a horizontal (vertical) line: for the others no part needs the test.
     const Y_formula bottom(y0), top(y1);
     for (const auto& part : parts) {
       if (const Point_2* p = boost::get<Point_2>(&part)) {
@@ -94,10 +96,13 @@ public:
       const X_monotone_curve_2& cv = boost::get<X_monotone_curve_2>(part);
       bool on_side;
       if (cv.is_vertical()) {
-        on_side = compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL;
-      } else {
+        on_side = z[2] == 0 &&
+                  (compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL);
+      } else if (z[0] == 0) {
         const Algebraic_x q = internal::bisector_conic::x_between(cv.left().x(), cv.right().x());
         on_side = compare_y(cv.y(), bottom, q) == EQUAL || compare_y(cv.y(), top, q) == EQUAL;
+      } else {
+        on_side = false;
       }
       if (!on_side) *out++ = Curve_or_point(cv);
     }

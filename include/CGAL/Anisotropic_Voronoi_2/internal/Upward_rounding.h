@@ -8,6 +8,9 @@
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 
+#include <cstdint>
+#include <cstring>
+
 namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
 namespace internal {
@@ -33,6 +36,21 @@ public:
 private:
   FPU_CW_t old_;
 };
+
+/// The square root of [max(0, lo), hi] while the rounding is upward. CGAL's sqrt() switches to
+/// downward rounding for the lower end and back (two writes of the control register, which
+/// cost more than the roots): here the lower end is the double below the rounded-up root.
+inline Fast_interval sqrt_upward(const Fast_interval& d) {
+  const double hi = IA_sqrt_up(d.sup());
+  if (!(d.inf() > 0)) return Fast_interval(0, hi);
+  const double r = IA_sqrt_up(d.inf()); // the root < r + ulp, and r > 0: r - ulp < the root
+  std::uint64_t bits;
+  std::memcpy(&bits, &r, sizeof r);
+  --bits; // (the next double toward 0, exactly)
+  double lo;
+  std::memcpy(&lo, &bits, sizeof lo);
+  return Fast_interval(lo, hi);
+}
 
 inline Fast_interval fast(const Interval_nt<true>& i) { return Fast_interval(i.inf(), i.sup()); }
 inline Interval_nt<true> safe(const Fast_interval& i) { return Interval_nt<true>(i.inf(), i.sup()); }

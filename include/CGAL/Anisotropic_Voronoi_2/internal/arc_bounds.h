@@ -147,7 +147,7 @@ Interval_box conic_arc_box(const Coefficients& f, const Interval_conic& fi, cons
   if (!linear) { // a root interval that L or the discriminant straddling 0 makes wide is still safe
     const I disc = square(B) - 4 * L * C;
     if (disc.sup() < 0) return r;
-    const I s = CGAL::sqrt(I((std::max)(disc.inf(), 0.0), disc.sup()));
+    const I s = sqrt_upward(disc);
     ys[n++] = (-B + s) / (2 * L);
     ys[n++] = (-B - s) / (2 * L);
   } else if (B.inf() != 0 || B.sup() != 0) {

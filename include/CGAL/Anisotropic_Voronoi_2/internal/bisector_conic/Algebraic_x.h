@@ -88,31 +88,31 @@ public:
   Interval interval;
   bool rational; // a rational number, held exactly
 
-  Algebraic_x() : interval(0), rational(true), rational_(zero_rational()) {}
+  Algebraic_x() : interval(0), rational(true) {}
   explicit Algebraic_x(const Rational& q) : interval(to_ia(q)), rational(true), rational_(q) {}
   /// A double, exactly (its own enclosure).
-  explicit Algebraic_x(double d) : interval(d), rational(true), rational_(d) {}
+  explicit Algebraic_x(double d) : interval(d), rational(true) {}
   explicit Algebraic_x(const Algebraic_real& a)
-    : rational(a.low() == a.high()), rational_(zero_rational()), real_(a) {
+    : rational(a.low() == a.high()), real_(a) {
     if (rational) rational_ = a.low();
     interval = rational ? to_ia(a.low()) : enclose(a);
   }
   /// The root of p in [a, b]; pre: sign(p(a)) = s_a = -sign(p(b)) != 0, and p' != 0 on [a, b].
   Algebraic_x(std::shared_ptr<const Polynomial_1> p, double a, double b, Sign s_a)
-    : interval(a, b), rational(false), rational_(zero_rational()),
+    : interval(a, b), rational(false),
       root_(std::make_shared<const Root>(
           Root{std::move(p), nullptr, nullptr, s_a, boost::none, boost::none})) {}
   /// The same, for p = resultant_y(*f, *g), computed only if asked for.
   Algebraic_x(std::shared_ptr<const Conic_2> f, std::shared_ptr<const Conic_2> g, double a,
               double b, Sign s_a)
-    : interval(a, b), rational(false), rational_(zero_rational()),
+    : interval(a, b), rational(false),
       root_(std::make_shared<const Root>(
           Root{nullptr, std::move(f), std::move(g), s_a, boost::none, boost::none})) {}
 
   /// The exact number (for a certified root, the kernel's root of p in its bracket).
   const Algebraic_real& exact() const {
     if (!root_) {
-      if (!real_) real_ = Algebraic_real(rational_);
+      if (!real_) real_ = Algebraic_real(rational_value());
       return *real_;
     }
     if (!root_->exact) {
@@ -126,7 +126,10 @@ public:
     return *root_->exact;
   }
   /// pre: rational.
-  const Rational& rational_value() const { return rational_; }
+  const Rational& rational_value() const {
+    if (!rational_) rational_ = Rational(interval.inf()); // a double: its interval is a point
+    return *rational_;
+  }
   /// The polynomial of a certified root, or null.
   const Polynomial_1* certified_polynomial() const {
     if (!root_) return nullptr;
@@ -202,8 +205,9 @@ private:
   }
 
   // A rational number is kept as one: most ends of arcs are (at box sides and rational
-  // abscissae), and the kernel's Algebraic_real is costly to make. That is made on demand.
-  Rational rational_;                              // if rational
+  // abscissae), and the kernel's Algebraic_real is costly to make. That is made on demand,
+  // and so is the rational of a double (most midpoints between arcs' ends need none).
+  mutable boost::optional<Rational> rational_;     // if rational
   mutable boost::optional<Algebraic_real> real_;   // the kernel's number, unless root_ has it
   std::shared_ptr<const Root> root_;
 };

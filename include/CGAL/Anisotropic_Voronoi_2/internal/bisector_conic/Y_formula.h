@@ -45,7 +45,7 @@ public:
     const Fast_interval fx = fast(x);
     if (branch_ == 0) return safe(-conic_->y0(fx) / conic_->y1(fx));
     const Fast_interval d = conic_->disc(fx);
-    const Fast_interval r = d.sup() <= 0 ? Fast_interval(0) : CGAL::sqrt(d); // clamps at 0 below
+    const Fast_interval r = d.sup() <= 0 ? Fast_interval(0) : sqrt_upward(d); // clamps at 0 below
     return safe((-conic_->y1(fx) + branch_ * r) / (2 * fast(conic_->interval(2))));
   }
 
