@@ -181,7 +181,8 @@ TEST(IntegerConic, SquaredDistanceAgreesWithTheTraits) {
   for (int i = 0; i < 500; ++i) {
     const Site w = i % 2 == 0 ? Site(Point(U(rng), U(rng)), random_metric(rng, 100))
                               : Site(Point(random_rational(), random_rational()),
-                                     Metric(1 + CGAL::abs(random_rational()), random_rational() / (1 << 20),
+                                     Metric(1 + CGAL::abs(random_rational()),
+                                            random_rational() / (1 << 20),
                                             1 + CGAL::abs(random_rational())));
     const std::array<FT, 6> c = tr.construct_squared_distance_coefficients_2_object()(w);
     const AV::internal::Scaled_integer_conic z = AV::internal::scaled_squared_distance(

@@ -329,6 +329,7 @@ private:
     for (std::size_t i : near) start.insert(observer_.anchor.at(i)); // (nothing changed yet)
     if (start.empty() && n > 0) start.insert(observer_.anchor.back());
     const Local_point_location near_start(*this->arr_, start, *this->pl_, &stats_.walks);
+    Edge_boxes boxes; // (steps 1 and 2 ask for most of them twice)
     Face_set holding;
     for (Face_handle g : faces_at(s, hint, near_start)) {
       holding.insert(g);
@@ -338,7 +339,7 @@ private:
       const Face_handle g = queue[next];
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
         const Face_handle g2 = h->twin()->face();
-        if (!g2->is_unbounded() && !searched.count(g2) && may_be_nearer(ps, h) &&
+        if (!g2->is_unbounded() && !searched.count(g2) && may_be_nearer(ps, h, boxes) &&
             searched.insert(g2).second)
           queue.push_back(g2);
       });
@@ -352,7 +353,7 @@ private:
     for (Face_handle g : searched) {
       if (!this->has_owner(g)) continue;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
-        const Interval_box b = edge_box(h, edge_bisector(h));
+        const Interval_box b = edge_box(h, boxes);
         auto it = around.find(this->owner(g));
         if (it == around.end()) around.emplace(this->owner(g), b);
         else it->second = it->second.join(b);
@@ -536,9 +537,19 @@ private:
                                                           this->backend().is_vertical(h->curve()));
   }
 
+  // The same, kept in `boxes` (by the edge's first halfedge) while the arrangement does not
+  // change.
+  typedef Map<const void*, Interval_box, 64> Edge_boxes;
+  Interval_box edge_box(Halfedge_handle h, Edge_boxes& boxes) const {
+    const void* key = &*h < &*h->twin() ? static_cast<const void*>(&*h) : &*h->twin();
+    auto it = boxes.find(key);
+    if (it == boxes.end()) it = boxes.emplace(key, edge_box(h, edge_bisector(h))).first;
+    return it->second;
+  }
+
   // Can s be nearer than the owner of h's face somewhere on h's edge? (false only if certain:
   // d_s^2 - d_owner^2 is positive on the part of the edge's box near its bisector)
-  bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h) const {
+  bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h, Edge_boxes& boxes) const {
     if (!this->has_owner(h->face())) return true;
     const Interval_conic& g = bisector(ps.index, this->owner(h->face())).intervals;
     // Certainly nearer at an end, as at the vertices that s takes: no need to look along the
@@ -549,8 +560,9 @@ private:
         return true;
     }
     const Bisector* e = edge_bisector(h);
+    // (deep: a face searched in vain costs an overlay, much more than boxes of intervals)
     return Anisotropic_Voronoi_2::internal::may_be_negative_on(e ? &e->intervals : nullptr, g,
-                                                               edge_box(h, e));
+                                                               edge_box(h, boxes), 16, 256);
   }
 
   // The x-monotone parts of the bisector b in the box c; `isolated_points` tells whether
@@ -575,10 +587,21 @@ private:
   Box_2 clip_box(const Interval_box& b, bool slab) const {
     const Box_2& B = this->box_;
     const double m = (std::max)(b.x.sup() - b.x.inf(), b.y.sup() - b.y.inf()) / 32;
-    return Box_2(Point_2((std::max)(typename K::FT(b.x.inf() - m), B.xmin()),
-                         slab ? B.ymin() : (std::max)(typename K::FT(b.y.inf() - m), B.ymin())),
-                 Point_2((std::min)(typename K::FT(b.x.sup() + m), B.xmax()),
-                         slab ? B.ymax() : (std::min)(typename K::FT(b.y.sup() + m), B.ymax())));
+    typedef typename K::FT FT;
+    auto low = [](double v, const FT& bound) {
+      FT r(v);
+      return r > bound ? r : bound;
+    };
+    auto high = [](double v, const FT& bound) {
+      FT r(v);
+      return r < bound ? r : bound;
+    };
+    // (the corners are in order: the constructor need not compare them)
+    return Box_2(Point_2(low(b.x.inf() - m, B.xmin()),
+                         slab ? B.ymin() : low(b.y.inf() - m, B.ymin())),
+                 Point_2(high(b.x.sup() + m, B.xmax()),
+                         slab ? B.ymax() : high(b.y.sup() + m, B.ymax())),
+                 0);
   }
 
   // Sign of d_s - d_u at a vertex, u being the owner of a face around it: from the vertex's
@@ -1045,7 +1068,8 @@ private:
                            to_gmpq(s.metric.m22()), to_gmpq(s.point.x()), to_gmpq(s.point.y())),
                        {}};
     for (int i = 0; i < 6; ++i)
-      r.intervals[i] = Interval(Anisotropic_Voronoi_2::internal::to_interval(r.exact.p[i].mpz(), r.exact.d.mpz()));
+      r.intervals[i] = Interval(
+          Anisotropic_Voronoi_2::internal::to_interval(r.exact.p[i].mpz(), r.exact.d.mpz()));
     return r;
   }
 
