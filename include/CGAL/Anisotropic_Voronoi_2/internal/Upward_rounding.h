@@ -37,7 +37,7 @@ private:
   FPU_CW_t old_;
 };
 
-/// The square root of [max(0, lo), hi] while the rounding is upward. CGAL's sqrt() switches to
+/// The square root of [max(0, lo), hi], hi >= 0, while the rounding is upward. CGAL's sqrt() switches to
 /// downward rounding for the lower end and back (two writes of the control register, which
 /// cost more than the roots): here the lower end is the double below the rounded-up root.
 inline Fast_interval sqrt_upward(const Fast_interval& d) {

@@ -20,17 +20,13 @@ std::pair<double, double> to_interval(const NT& v) {
 }
 
 /*!
- * The same for a Gmpq, without MPFR (CGAL 5.5 rounds through an mpfr_t, whose allocation cost
- * 7% of the isotropic mesher benchmark): mpq_get_d truncates toward zero, so q lies between
- * that double and the next one away from zero; the interval is a point when q is a double
- * (its denominator a power of two, at most 53 bits from the numerator's first one to its last).
- * Values beyond the normal range of doubles go to CGAL's conversion.
+ * An interval around n / d (d > 0, not necessarily in lowest terms), without MPFR (CGAL 5.5
+ * rounds a Gmpq through an mpfr_t, whose allocation cost 7% of the isotropic mesher
+ * benchmark): mpq_get_d truncates toward zero, so n / d lies between that double and the next
+ * one away from zero; the interval is a point when d is a power of two and n has at most 53
+ * bits from its first one to its last (then n / d is a double). Values beyond the normal range
+ * of doubles go to CGAL's conversion.
  */
-inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d);
-inline std::pair<double, double> to_interval(const Gmpq& q) {
-  return to_interval(mpq_numref(q.mpq()), mpq_denref(q.mpq()));
-}
-/// The same for n / d, d > 0, not necessarily in lowest terms.
 inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d) {
   if (mpz_sgn(n) == 0) return {0.0, 0.0};
   mpq_t q; // (a view of n / d: mpq_get_d does not ask for lowest terms)
@@ -44,10 +40,16 @@ inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d) {
     mpq_canonicalize(r.mpq());
     return CGAL::to_interval(r);
   }
-  if (mpz_sizeinbase(n, 2) - mpz_scan1(n, 0) <= 53 && mpz_scan1(d, 0) + 1 == mpz_sizeinbase(d, 2)) return {v, v};
+  if (mpz_sizeinbase(n, 2) - mpz_scan1(n, 0) <= 53 && mpz_scan1(d, 0) + 1 == mpz_sizeinbase(d, 2))
+    return {v, v};
   const double away = std::nextafter(v, v > 0 ? std::numeric_limits<double>::infinity()
                                               : -std::numeric_limits<double>::infinity());
   return v > 0 ? std::make_pair(v, away) : std::make_pair(away, v);
+}
+
+/// The same for a Gmpq (a point exactly when q is a double).
+inline std::pair<double, double> to_interval(const Gmpq& q) {
+  return to_interval(mpq_numref(q.mpq()), mpq_denref(q.mpq()));
 }
 
 } // namespace internal
