@@ -129,15 +129,17 @@ TEST(IntegerConic, ContentIsTheGcd) {
   }
 }
 
+// A rational with a dyadic, decimal or odd denominator.
+FT random_rational(std::mt19937& rng) {
+  const long n = long(rng() % 200001) - 100000;
+  const long d[] = {1L << (rng() % 50), 1000, 3 * 7 * 11, 1L << 20};
+  return FT(n) / FT(d[rng() % 4]);
+}
+
 TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> U(-1, 1);
   Traits tr;
-  auto random_rational = [&]() { // dyadic, decimal or with an odd denominator
-    const long n = long(rng() % 200001) - 100000;
-    const long d[] = {1L << (rng() % 50), 1000, 3 * 7 * 11, 1L << 20};
-    return FT(n) / FT(d[rng() % 4]);
-  };
   for (int i = 0; i < 300; ++i) {
     std::array<FT, 6> u, v;
     if (i % 2 == 0) { // paraboloids of sites
@@ -147,8 +149,8 @@ TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
           Site(Point(U(rng), U(rng)), random_metric(rng, 100)));
     } else { // any rational conics, some coefficients equal or zero
       for (int k = 0; k < 6; ++k) {
-        u[k] = rng() % 5 == 0 ? FT(0) : random_rational();
-        v[k] = rng() % 5 == 0 ? u[k] : random_rational();
+        u[k] = rng() % 5 == 0 ? FT(0) : random_rational(rng);
+        v[k] = rng() % 5 == 0 ? u[k] : random_rational(rng);
       }
       if (u == v) v[5] += 1;
     }
@@ -159,7 +161,7 @@ TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
     EXPECT_EQ(z, AV::internal::primitive_integer_coefficients(diff));
     EXPECT_EQ(CGAL::Gmpz(AV::internal::content(z)), 1);
     for (int j = 0; j < 5; ++j) { // and the same signs at points
-      const FT x = random_rational(), y = random_rational();
+      const FT x = random_rational(rng), y = random_rational(rng);
       const FT f = diff[0] * x * x + diff[1] * x * y + diff[2] * y * y + diff[3] * x +
                    diff[4] * y + diff[5];
       const FT g = FT(z[0]) * x * x + FT(z[1]) * x * y + FT(z[2]) * y * y + FT(z[3]) * x +
@@ -173,17 +175,12 @@ TEST(IntegerConic, SquaredDistanceAgreesWithTheTraits) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> U(-1, 1);
   Traits tr;
-  auto random_rational = [&]() { // dyadic, decimal or with an odd denominator
-    const long n = long(rng() % 200001) - 100000;
-    const long d[] = {1L << (rng() % 50), 1000, 3 * 7 * 11, 1L << 20};
-    return FT(n) / FT(d[rng() % 4]);
-  };
   for (int i = 0; i < 500; ++i) {
     const Site w = i % 2 == 0 ? Site(Point(U(rng), U(rng)), random_metric(rng, 100))
-                              : Site(Point(random_rational(), random_rational()),
-                                     Metric(1 + CGAL::abs(random_rational()),
-                                            random_rational() / (1 << 20),
-                                            1 + CGAL::abs(random_rational())));
+                              : Site(Point(random_rational(rng), random_rational(rng)),
+                                     Metric(1 + CGAL::abs(random_rational(rng)),
+                                            random_rational(rng) / (1 << 20),
+                                            1 + CGAL::abs(random_rational(rng))));
     const std::array<FT, 6> c = tr.construct_squared_distance_coefficients_2_object()(w);
     const AV::internal::Scaled_integer_conic z = AV::internal::scaled_squared_distance(
         w.metric.m11(), w.metric.m12(), w.metric.m22(), w.point.x(), w.point.y());
