@@ -588,19 +588,11 @@ private:
     const Box_2& B = this->box_;
     const double m = (std::max)(b.x.sup() - b.x.inf(), b.y.sup() - b.y.inf()) / 32;
     typedef typename K::FT FT;
-    auto low = [](double v, const FT& bound) {
-      FT r(v);
-      return r > bound ? r : bound;
-    };
-    auto high = [](double v, const FT& bound) {
-      FT r(v);
-      return r < bound ? r : bound;
-    };
     // (the corners are in order: the constructor need not compare them)
-    return Box_2(Point_2(low(b.x.inf() - m, B.xmin()),
-                         slab ? B.ymin() : low(b.y.inf() - m, B.ymin())),
-                 Point_2(high(b.x.sup() + m, B.xmax()),
-                         slab ? B.ymax() : high(b.y.sup() + m, B.ymax())),
+    return Box_2(Point_2((std::max)(FT(b.x.inf() - m), B.xmin()),
+                         slab ? B.ymin() : (std::max)(FT(b.y.inf() - m), B.ymin())),
+                 Point_2((std::min)(FT(b.x.sup() + m), B.xmax()),
+                         slab ? B.ymax() : (std::min)(FT(b.y.sup() + m), B.ymax())),
                  0);
   }
 

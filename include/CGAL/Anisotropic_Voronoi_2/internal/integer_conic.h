@@ -187,10 +187,6 @@ template <class FT>
 Integer_conic_coefficients primitive_integer_coefficients(const std::array<FT, 6>& c) {
   return primitive_integer_coefficients(to_gmpq(c));
 }
-template <class FT>
-Scaled_integer_conic scaled_integer_conic(const std::array<FT, 6>& c) {
-  return scaled_integer_conic(to_gmpq(c));
-}
 
 } // namespace internal
 } // namespace Anisotropic_Voronoi_2
