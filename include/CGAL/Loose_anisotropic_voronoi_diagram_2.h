@@ -194,7 +194,11 @@ private:
     mutable boost::optional<Integer_coefficients> exact_;
   };
 
-  // The halfedges (both of each edge) that lie on the bisector of the new site and a site u.
+  // One halfedge of h's edge, the same for both: an edge's key in the maps and sets below.
+  static Halfedge_handle edge_of(Halfedge_handle h) { return &*h < &*h->twin() ? h : h->twin(); }
+  static const void* edge_key(Halfedge_handle h) { return &*edge_of(h); }
+
+  // The edges (by edge_key) that lie on the bisector of the new site and a site u.
   typedef Map<const void*, std::size_t> On_bisector;
 
   // What the local overlay of an owner u of G found, for the owners after it. On an edge
@@ -203,7 +207,7 @@ private:
   // from u's instead of intersecting the curves again. An edge is `complete` for u when
   // every point of it where d_s = d_u is one of its ends, and these ends are `cut` for u.
   struct Pencil {
-    Map<const void*, std::size_t> complete; // both halfedges of an edge -> u
+    Map<const void*, std::size_t, 64> complete; // edge_key -> u (the edges of a few faces)
     boost::container::flat_multimap<const void*, std::size_t, std::less<const void*>,
                                     Small<std::pair<const void*, std::size_t>, 16>>
         cut; // vertex -> u
@@ -262,15 +266,14 @@ private:
     }
     void after_split_edge(Halfedge_handle e1, Halfedge_handle e2) override {
       if (pencil) { // both pieces stay complete; the new vertex is no cut (none is inside)
-        const auto it = pencil->complete.find(&*e1);
+        const auto it = pencil->complete.find(edge_key(e1));
         if (it != pencil->complete.end()) {
           const std::size_t u = it->second; // (inserting moves the entries)
-          pencil->complete[&*e2] = u;
-          pencil->complete[&*e2->twin()] = u;
+          pencil->complete[edge_key(e2)] = u;
         }
       }
       if (!on_bisector) return;
-      const auto it = on_bisector->find(&*e1);
+      const auto it = on_bisector->find(edge_key(e1));
       if (it != on_bisector->end()) record(e2, it->second);
     }
     void before_remove_edge(Halfedge_handle e) override { forget(e); }
@@ -283,20 +286,15 @@ private:
     void before_merge_edge(Halfedge_handle e1, Halfedge_handle e2,
                            const typename Base::Arr_curve_2&) override {
       forget(e2); // e1 remains, on the same curve
-      if (pencil) // nor is it complete unless both were
-        for (Halfedge_handle e : {e1, e1->twin()}) pencil->complete.erase(&*e);
+      if (pencil) pencil->complete.erase(edge_key(e1)); // nor is it complete unless both were
     }
     void record(Halfedge_handle e, std::size_t u) {
-      (*on_bisector)[&*e] = u;
-      (*on_bisector)[&*e->twin()] = u;
+      (*on_bisector)[edge_key(e)] = u;
       if (u == owner) fresh.push_back(e);
     }
     void forget(Halfedge_handle e) {
-      if (pencil)
-        for (Halfedge_handle h : {e, e->twin()}) pencil->complete.erase(&*h);
-      if (!on_bisector) return;
-      on_bisector->erase(&*e);
-      on_bisector->erase(&*e->twin());
+      if (pencil) pencil->complete.erase(edge_key(e));
+      if (on_bisector) on_bisector->erase(edge_key(e));
     }
   };
 
@@ -404,7 +402,7 @@ private:
         Set<Halfedge_handle> foreign;
         for (Halfedge_handle h : observer_.fresh)
           if (has_one_owner(h) && this->owner(h->face()) != ub.first)
-            foreign.insert(&*h < &*h->twin() ? h : h->twin());
+            foreign.insert(edge_of(h));
         observer_.fresh.clear();
         remove_edges(foreign);
       }
@@ -416,7 +414,7 @@ private:
     Sign_cache cache;
     // On an edge of the bisector of s and u, d_s - d_u is zero: no need to ask the traits.
     auto edge_sign = [&](Halfedge_handle h, Face_handle g) {
-      const auto it = on_bisector.find(&*h);
+      const auto it = on_bisector.find(edge_key(h));
       if (it != on_bisector.end() && this->has_owner(g) && it->second == this->owner(g)) return ZERO;
       return this->edge_sign(ps, h, g, cache);
     };
@@ -541,7 +539,7 @@ private:
   // change.
   typedef Map<const void*, Interval_box, 64> Edge_boxes;
   Interval_box edge_box(Halfedge_handle h, Edge_boxes& boxes) const {
-    const void* key = &*h < &*h->twin() ? static_cast<const void*>(&*h) : &*h->twin();
+    const void* key = edge_key(h);
     auto it = boxes.find(key);
     if (it == boxes.end()) it = boxes.emplace(key, edge_box(h, edge_bisector(h))).first;
     return it->second;
@@ -715,7 +713,7 @@ private:
       // a piece of), so the bisector does not meet it.
       if (!t->is_unbounded() && !searched.count(t)) continue;
       if (pencil && this->has_owner(t)) { // (t is in G: the faces out of it were skipped)
-        const auto it = pencil->complete.find(&*h);
+        const auto it = pencil->complete.find(edge_key(h));
         if (it != pencil->complete.end() && it->second == this->owner(t)) {
           Small<std::pair<Vertex_handle, int>, 2> ends; // the cuts, by part
           for (Vertex_handle v : {h->source(), h->target()})
@@ -838,11 +836,10 @@ private:
     if (pencil) { // the edges with no cut inside that stays a point are complete
       Small<const void*, 8> partial;
       for (std::size_t k = 0; k < cuts.size(); ++k)
-        if (!used[k] && !cuts[k].vertex)
-          for (Halfedge_handle h : {cuts[k].edge, cuts[k].edge->twin()}) partial.push_back(&*h);
+        if (!used[k] && !cuts[k].vertex) partial.push_back(edge_key(cuts[k].edge));
       for (Halfedge_handle h : boundary)
-        if (std::find(partial.begin(), partial.end(), &*h) == partial.end())
-          for (Halfedge_handle e : {h, h->twin()}) pencil->complete[&*e] = u;
+        if (std::find(partial.begin(), partial.end(), edge_key(h)) == partial.end())
+          pencil->complete[edge_key(h)] = u;
     }
     Small<Vertex_handle, 8> at(cuts.size());
     Small<std::pair<Halfedge_handle, int>, 8> by_edge; // the edge, left to right, and the cut
@@ -1013,7 +1010,7 @@ private:
     Set<Halfedge_handle> edges;
     auto collect = [&](Face_handle g) {
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
-        if (has_one_owner(h)) edges.insert(&*h < &*h->twin() ? h : h->twin());
+        if (has_one_owner(h)) edges.insert(edge_of(h));
       });
     };
     for (Face_handle g : searched) collect(g);
