@@ -769,6 +769,55 @@ std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
   return r;
 }
 
+// The interval test that most lines fail (they keep one sign along the arc) agrees with the
+// exact path: on the bisector arcs of random sites, for the wedge lines of each pair, lines
+// through a rational interior point of the arc (which meet it), lines through a rational point
+// next to its end, and random lines.
+TEST(BisectorConicBackend, LineMeetsInteriorAgreesWithTheExactPath) {
+  const AV::Bisector_conic_backend<K> backend;
+  const std::vector<Site> s = random_sites(11, 8);
+  const auto wedge_lines = CGAL::Anisotropic_voronoi_traits_2<K>().construct_wedge_lines_2_object();
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> small(-9, 9);
+  typedef std::array<FT, 3> Line;
+  int cases = 0, meeting = 0, missing = 0;
+  for (int a = 0; a < 8; ++a)
+    for (int b = a + 1; b < 8; ++b)
+      for (const Arc& arc : bisector_arcs(s, a, b)) {
+        if (arc.is_vertical()) continue; // (the filter is for curved arcs)
+        std::vector<Line> lines;
+        for (const auto& l : wedge_lines(s[a], s[b])) lines.push_back(l);
+        const Point q = backend.interior_point(arc); // rational x, and a y of q's branch
+        const FT qx(q.x().rational_value()), qy(Q(q.y_interval().inf()));
+        for (int k = 0; k < 4; ++k) {
+          const FT u(small(rng)), v(small(rng) | 1); // (v != 0: not vertical)
+          lines.push_back({u, v, -(u * qx + v * qy)}); // through (qx, qy), next to q
+          lines.push_back({FT(small(rng)), FT(small(rng)), FT(small(rng))});
+        }
+        const Point& e = arc.left();
+        const FT ex(Q(e.x_interval().inf())), ey(Q(e.y_interval().sup()));
+        lines.push_back({FT(1), FT(1), -(ex + ey)}); // next to the left end
+        auto no_conic = []() -> const std::array<FT, 6>& {
+          ADD_FAILURE() << "the bisector backend asked for the conic";
+          static const std::array<FT, 6> none{};
+          return none;
+        };
+        for (const Line& l : lines) {
+          if (l[0] == 0 && l[1] == 0) continue;
+          AV::Bisector_conic_filter::set_exact_only(true);
+          const bool exact = backend.line_meets_interior(l, arc, no_conic);
+          AV::Bisector_conic_filter::set_exact_only(false);
+          EXPECT_EQ(backend.line_meets_interior(l, arc, no_conic), exact)
+              << "sites " << a << ", " << b << ": line " << l[0] << " " << l[1] << " " << l[2];
+          ++cases;
+          ++(exact ? meeting : missing);
+        }
+      }
+  EXPECT_GT(cases, 500);
+  EXPECT_GT(meeting, 100);
+  EXPECT_GT(missing, 100);
+}
+
 // A Voronoi vertex of three sites, made as a crossing of the bisectors of (0, 1) and (1, 2),
 // lies on the bisector of (0, 2), their sum: its sign there is zero without the exact path,
 // and the exact path agrees.

@@ -292,32 +292,35 @@ TEST(Backends, IntegerEntryPointsAgreeWithRationalOnes) {
 
 TEST(ConicBackend, LineMeetsInterior) {
   typedef std::array<FT, 3> Line;
+  auto meets = [](const Line& l, const Arc& a, const Conic& c) {
+    return backend.line_meets_interior(l, a, [&c]() -> const Conic& { return c; });
+  };
   const Conic circle = {1, 0, 1, -4, -4, 7};
   const std::vector<Arc> halves = arcs(circle);
   const Arc& top = arc_above(halves, 2); // (1,2) -> (3,2) through (2,3)
-  EXPECT_TRUE(backend.line_meets_interior(Line{0, 1, -3}, top, circle));  // tangent at (2,3)
-  EXPECT_FALSE(backend.line_meets_interior(Line{0, 1, -4}, top, circle));
-  EXPECT_FALSE(backend.line_meets_interior(Line{0, 1, -2}, top, circle)); // the two ends
-  EXPECT_TRUE(backend.line_meets_interior(Line{1, 0, -2}, top, circle));
-  EXPECT_FALSE(backend.line_meets_interior(Line{1, 0, -1}, top, circle)); // an end
-  EXPECT_FALSE(backend.line_meets_interior(Line{1, 0, 0}, top, circle));
-  EXPECT_TRUE(backend.line_meets_interior(Line{1, -1, 1}, top, circle));  // (1,2) and (2,3)
-  EXPECT_FALSE(backend.line_meets_interior(Line{1, 1, -3}, top, circle)); // (1,2) only
+  EXPECT_TRUE(meets(Line{0, 1, -3}, top, circle));  // tangent at (2,3)
+  EXPECT_FALSE(meets(Line{0, 1, -4}, top, circle));
+  EXPECT_FALSE(meets(Line{0, 1, -2}, top, circle)); // the two ends
+  EXPECT_TRUE(meets(Line{1, 0, -2}, top, circle));
+  EXPECT_FALSE(meets(Line{1, 0, -1}, top, circle)); // an end
+  EXPECT_FALSE(meets(Line{1, 0, 0}, top, circle));
+  EXPECT_TRUE(meets(Line{1, -1, 1}, top, circle));  // (1,2) and (2,3)
+  EXPECT_FALSE(meets(Line{1, 1, -3}, top, circle)); // (1,2) only
 
   const Conic diagonal = {0, 0, 0, 1, 1, -3};
   const Arc seg = arcs(diagonal).at(0); // (0,3) -> (3,0)
-  EXPECT_TRUE(backend.line_meets_interior(Line{1, -1, 0}, seg, diagonal));
-  EXPECT_TRUE(backend.line_meets_interior(Line{2, 2, -6}, seg, diagonal)); // its own line
-  EXPECT_FALSE(backend.line_meets_interior(Line{1, 1, -1}, seg, diagonal));
-  EXPECT_FALSE(backend.line_meets_interior(Line{1, 0, -3}, seg, diagonal));
-  EXPECT_TRUE(backend.line_meets_interior(Line{1, 0, -1}, seg, diagonal));
+  EXPECT_TRUE(meets(Line{1, -1, 0}, seg, diagonal));
+  EXPECT_TRUE(meets(Line{2, 2, -6}, seg, diagonal)); // its own line
+  EXPECT_FALSE(meets(Line{1, 1, -1}, seg, diagonal));
+  EXPECT_FALSE(meets(Line{1, 0, -3}, seg, diagonal));
+  EXPECT_TRUE(meets(Line{1, 0, -1}, seg, diagonal));
 
   const Conic vertical = {0, 0, 0, 1, 0, -1};
   const Arc v = arcs(vertical).at(0); // (1,0) -> (1,4)
-  EXPECT_TRUE(backend.line_meets_interior(Line{0, 1, -2}, v, vertical));
-  EXPECT_FALSE(backend.line_meets_interior(Line{0, 1, 0}, v, vertical));
-  EXPECT_FALSE(backend.line_meets_interior(Line{0, 1, -5}, v, vertical));
-  EXPECT_TRUE(backend.line_meets_interior(Line{1, 0, -1}, v, vertical));
+  EXPECT_TRUE(meets(Line{0, 1, -2}, v, vertical));
+  EXPECT_FALSE(meets(Line{0, 1, 0}, v, vertical));
+  EXPECT_FALSE(meets(Line{0, 1, -5}, v, vertical));
+  EXPECT_TRUE(meets(Line{1, 0, -1}, v, vertical));
 
   // A segment with irrational slope: (1,1) -> (4, 1 + 3/sqrt 2) meets y = 2 at x = 1 + sqrt 2.
   const Conic pair = {1, 0, -2, -2, 4, -1};
@@ -326,9 +329,9 @@ TEST(ConicBackend, LineMeetsInterior) {
     return x.left() == pt(1, 1) && x.right().x() == Expr(4);
   });
   ASSERT_TRUE(s != p.end());
-  EXPECT_TRUE(backend.line_meets_interior(Line{0, 1, -2}, *s, pair));
-  EXPECT_FALSE(backend.line_meets_interior(Line{1, 0, -1}, *s, pair));
-  EXPECT_FALSE(backend.line_meets_interior(Line{0, 1, -4}, *s, pair));
+  EXPECT_TRUE(meets(Line{0, 1, -2}, *s, pair));
+  EXPECT_FALSE(meets(Line{1, 0, -1}, *s, pair));
+  EXPECT_FALSE(meets(Line{0, 1, -4}, *s, pair));
 }
 
 // CGAL 5.5 reports the crossing of x = sqrt 2 (a special segment) with y = x^2 - 1 as a

@@ -166,14 +166,16 @@ bool is_vertical(const X_monotone_curve_2& cv) const;
 
 /*!
 Whether the line \f$ l_0 x + l_1 y + l_2 = 0 \f$ meets the relative interior of `cv`
-(a tangency counts), where `conic` is the conic that `cv` lies on; a model may use it to find
+(a tangency counts). `conic()` returns the `Conic_coefficients` of the conic that `cv` lies on
+(computing them costs rational arithmetic: call it only if needed); a model may use it to find
 the candidate meeting points as the roots of the conic restricted to the line. With
 `sign_at()` at `interior_point()`, this decides whether a whole Voronoi arc is wedged
 (Definition 3): the arc lies in the open wedge iff one interior point does and neither line
 bounding the wedge meets its interior.
 */
+template <class ConicFunction>
 bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                         const Conic_coefficients& conic) const;
+                         const ConicFunction& conic) const;
 
 /// @}
 

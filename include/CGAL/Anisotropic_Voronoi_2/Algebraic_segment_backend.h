@@ -195,11 +195,13 @@ public:
 
   /*!
    * Does the line a x + b y + c = 0 meet the relative interior of cv (tangency included)?
-   * The candidates are the real roots of the conic restricted to the line; a candidate x in
-   * the open x-range of cv is a meeting point iff the line vanishes at the point of cv there.
+   * The candidates are the real roots of the conic() cv lies on, restricted to the line; a
+   * candidate x in the open x-range of cv is a meeting point iff the line vanishes at the point
+   * of cv there.
    */
+  template <class ConicFunction>
   bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                           const Conic_coefficients& conic) const {
+                           const ConicFunction& conic) const {
     const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
     if (cv.is_vertical()) { // l is linear along cv: opposite signs at the ends, or l = 0 on cv
       const Sign s0 = sign_at(lin, cv.curve_end(ARR_MIN_END)),
@@ -211,8 +213,9 @@ public:
       xs.push_back(Algebraic_real_1(bound(-l[2] / l[0])));
     } else {         // substitute y = -(a x + c)/b into the conic: a quadratic in x
       const FT p = -l[0] / l[1], q = -l[2] / l[1]; // y = p x + q
-      const FT& A = conic[0]; const FT& B = conic[1]; const FT& C = conic[2];
-      const FT& D = conic[3]; const FT& E = conic[4]; const FT& F = conic[5];
+      const Conic_coefficients& k = conic();
+      const FT& A = k[0]; const FT& B = k[1]; const FT& C = k[2];
+      const FT& D = k[3]; const FT& E = k[4]; const FT& F = k[5];
       const std::array<FT, 6> u = {A + B * p + C * p * p, FT(0), FT(0),
                                    B * q + 2 * C * p * q + D + E * p, FT(0),
                                    C * q * q + E * q + F};

@@ -7,6 +7,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/variant.hpp>
 
 #include <array>
@@ -144,10 +145,14 @@ public:
    * Does the line a x + b y + c = 0 meet the relative interior of cv (tangency included)?
    * Along a vertical segment the line is linear; otherwise the candidates are the roots of
    * the resultant of cv's support and the line in the open x-range of cv, and a candidate is
-   * a meeting point iff cv and the line have the same y there.
+   * a meeting point iff cv and the line have the same y there. Most lines keep away from the
+   * arc: intervals tell that first.
    */
+  template <class ConicFunction> // (cv's support is at hand)
   bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                           const Conic_coefficients&) const {
+                           const ConicFunction&) const {
+    if (!cv.is_vertical() && !Bisector_conic_filter::exact_only() && line_keeps_sign_on(l, cv))
+      return false;
     const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
     if (cv.is_vertical()) {
       const Sign s0 = sign_at(lin, cv.left()), s1 = sign_at(lin, cv.right());
@@ -173,6 +178,31 @@ public:
 
 private:
   typedef typename Arr_traits::Conic_2 Conic_2;
+
+  // Whether a x + b y + c certainly has one sign, not zero, on the whole non-vertical arc cv:
+  // it has one on the enclosure of cv over each piece of its x-range (the pieces halved where
+  // one does not tell, down to 64 of them), and then the same on all, the arc being connected.
+  static bool line_keeps_sign_on(const std::array<FT, 3>& l, const X_monotone_curve_2& cv) {
+    typedef internal::Fast_interval I;
+    const internal::Upward_rounding upward; // for all the enclosures
+    const I a = internal::fast(Interval_nt<>(CGAL::to_interval(l[0]))),
+            b = internal::fast(Interval_nt<>(CGAL::to_interval(l[1]))),
+            c = internal::fast(Interval_nt<>(CGAL::to_interval(l[2])));
+    boost::container::small_vector<std::pair<double, double>, 8> todo = {
+        {cv.left().x_interval().inf(), cv.right().x_interval().sup()}};
+    int budget = 64;
+    while (!todo.empty()) {
+      const std::pair<double, double> x = todo.back();
+      todo.pop_back();
+      const I X(x.first, x.second), v = a * X + b * internal::fast(cv.y()(internal::safe(X))) + c;
+      if (v.inf() > 0 || v.sup() < 0) continue;
+      const double m = x.first / 2 + x.second / 2; // (the halves cover the piece exactly)
+      if (--budget <= 0 || !(x.first < m && m < x.second)) return false;
+      todo.push_back({m, x.second});
+      todo.push_back({x.first, m});
+    }
+    return true;
+  }
 
   static Comparison_result compare(const Algebraic_x& a, const Algebraic_x& b) {
     return internal::bisector_conic::compare(a, b);

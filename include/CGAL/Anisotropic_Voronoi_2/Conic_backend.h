@@ -170,12 +170,13 @@ public:
 
   /*!
    * Does the line a x + b y + c = 0 meet the relative interior of cv (tangency included)?
-   * `conic` is the curve cv lies on. Along a segment the line is linear; otherwise the
+   * `conic()` is the curve cv lies on. Along a segment the line is linear; otherwise the
    * candidates are the real roots of the conic restricted to the line, and a candidate x in
    * the open x-range of cv is a meeting point iff the line vanishes at the point of cv there.
    */
+  template <class ConicFunction>
   bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                           const Conic_coefficients& conic) const {
+                           const ConicFunction& conic) const {
     const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
     const Point_2 &lp = cv.left(), &rp = cv.right();
     if (cv.orientation() == COLLINEAR) {
@@ -187,8 +188,9 @@ public:
       const Algebraic x(-c / a);
       return lp.x() < x && x < rp.x();
     }
+    const Conic_coefficients& f = conic();
     std::array<Rational, 6> q;
-    for (int i = 0; i < 6; ++i) q[i] = rational(conic[i]);
+    for (int i = 0; i < 6; ++i) q[i] = rational(f[i]);
     const Rational m = -a / b, k = -c / b; // y = m x + k
     const Rational u2 = q[0] + q[1] * m + q[2] * m * m,
                    u1 = q[1] * k + 2 * q[2] * m * k + q[3] + q[4] * m,

@@ -179,16 +179,20 @@ public:
   }
 
   /*!
-   * Checks Definition 3 on every Voronoi arc and vertex (is_wedged()) and lists the orphans.
+   * Checks Definition 3 on every Voronoi arc and vertex (is_wedged()) and lists the orphans;
+   * once until the diagram changes (dual_triangulation() asks too).
    */
   Wedge_report wedge_report() const {
-    Wedge_report r;
-    for (Halfedge_const_handle e : voronoi_arcs())
-      if (!is_wedged(e)) r.unwedged_arcs.push_back(e);
-    for (Vertex_const_handle v : voronoi_vertices())
-      if (!is_wedged(v)) r.unwedged_vertices.push_back(v);
-    r.orphans = orphans();
-    return r;
+    if (!wedge_report_) {
+      Wedge_report r;
+      for (Halfedge_const_handle e : voronoi_arcs())
+        if (!is_wedged(e)) r.unwedged_arcs.push_back(e);
+      for (Vertex_const_handle v : voronoi_vertices())
+        if (!is_wedged(v)) r.unwedged_vertices.push_back(v);
+      r.orphans = orphans();
+      wedge_report_ = std::move(r);
+    }
+    return *wedge_report_;
   }
 
   /// Is every point of the arc e inside wedge(u,v) of its owners u, v: one interior point is,
@@ -203,9 +207,13 @@ public:
       if (!q) q = b.interior_point(e->curve());
       const internal::Wedge_forms_2<FT>& w = wedge_forms(i, j);
       if (!internal::in_wedge(w, b, *q, b.to_interval(*q))) return void(ok = false);
-      const auto f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
+      boost::optional<typename Backend::Conic_coefficients> f; // (if the backend asks)
+      auto bisector = [&]() -> const typename Backend::Conic_coefficients& {
+        if (!f) f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
+        return *f;
+      };
       for (const internal::Linear_form_2<FT>& l : w)
-        ok = ok && !b.line_meets_interior(l.coefficients(), e->curve(), f);
+        ok = ok && !b.line_meets_interior(l.coefficients(), e->curve(), bisector);
     });
     return ok;
   }
@@ -326,7 +334,10 @@ protected:
   }
 
   /// Forget what was derived from the arrangement (after it changed).
-  void invalidate() { home_.reset(); }
+  void invalidate() {
+    home_.reset();
+    wedge_report_.reset();
+  }
 
   std::vector<Site_2> sites_;
   Box_2 box_;
@@ -370,6 +381,7 @@ private:
   }
 
   mutable boost::optional<std::set<Face_const_handle>> home_;
+  mutable boost::optional<Wedge_report> wedge_report_;
   mutable std::map<std::pair<std::size_t, std::size_t>, internal::Wedge_forms_2<FT>> wedge_forms_;
 };
 
