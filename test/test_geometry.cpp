@@ -199,6 +199,37 @@ TEST(IntegerConic, SquaredDistanceAgreesWithTheTraits) {
   }
 }
 
+// The wedge lines come from integers: positive multiples of the forms of Definition 2.
+TEST(Wedge, LinesArePositiveMultiplesOfTheForms) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1, 1);
+  auto site = [&](int i) {
+    return i % 2 == 0 ? Site(Point(U(rng), U(rng)), random_metric(rng, 100))
+                      : Site(Point(random_rational(rng), random_rational(rng)),
+                             Metric(1 + CGAL::abs(random_rational(rng)),
+                                    random_rational(rng) / (1 << 20),
+                                    1 + CGAL::abs(random_rational(rng))));
+  };
+  const auto lines = Traits().construct_wedge_lines_2_object();
+  for (int i = 0; i < 500; ++i) {
+    const Site v = site(i), w = site(i / 2);
+    if (v.point == w.point) continue;
+    const auto l = lines(v, w);
+    for (int k : {0, 1}) {
+      const Site &a = k == 0 ? v : w, &b = k == 0 ? w : v;
+      const FT dx = b.point.x() - a.point.x(), dy = b.point.y() - a.point.y();
+      const FT gx = a.metric.m11() * dx + a.metric.m12() * dy,
+               gy = a.metric.m12() * dx + a.metric.m22() * dy;
+      const std::array<FT, 3> f = {{gx, gy, -(gx * a.point.x() + gy * a.point.y())}};
+      const int j = f[0] != 0 ? 0 : 1; // (M is positive definite: g != 0)
+      ASSERT_NE(f[j], 0);
+      const FT lambda = l[k][j] / f[j];
+      EXPECT_GT(lambda, 0) << "pair " << i;
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(l[k][c], lambda * f[c]) << "pair " << i << " form " << k;
+    }
+  }
+}
+
 TEST(Bisector, TieIsEqual) {
   const Site u(Point(0, 0), Metric()), v(Point(2, 0), Metric(FT(4), FT(0), FT(4)));
   // d_u = |p|, d_v = 2|p - v|: at p = (4/3, 0), 4/3 = 2 * 2/3.

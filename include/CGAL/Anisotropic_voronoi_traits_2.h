@@ -4,6 +4,7 @@
 #define CGAL_ANISOTROPIC_VORONOI_TRAITS_2_H
 
 #include <CGAL/Anisotropic_metric_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/enum.h>
@@ -67,18 +68,21 @@ public:
     }
   };
 
-  /// The linear forms whose positivity defines wedge(v,w) (Definition 2):
-  /// (q-v)^T M_v (w-v) > 0 and (q-w)^T M_w (v-w) > 0, each as (a, b, c) with a x + b y + c.
+  /// The linear forms whose positivity defines wedge(v,w) (Definition 2): positive integer
+  /// multiples of (q-v)^T M_v (w-v) and (q-w)^T M_w (v-w), each as (a, b, c) with a x + b y + c.
   struct Construct_wedge_lines_2 {
     std::array<std::array<FT, 3>, 2> operator()(const Site_2& v, const Site_2& w) const {
       return {{line(v, w), line(w, v)}};
     }
   private:
+    // (in integers: a diagram's wedge report makes two per Voronoi arc, and rational
+    // arithmetic made that a tenth of a loose diagram's construction)
     static std::array<FT, 3> line(const Site_2& v, const Site_2& w) {
-      const Vector_2 d = w.point - v.point;
-      const FT gx = v.metric.m11() * d.x() + v.metric.m12() * d.y();
-      const FT gy = v.metric.m12() * d.x() + v.metric.m22() * d.y();
-      return {{gx, gy, -(gx * v.point.x() + gy * v.point.y())}};
+      using Anisotropic_Voronoi_2::internal::to_gmpq;
+      const std::array<Gmpz, 3> l = Anisotropic_Voronoi_2::internal::scaled_wedge_form(
+          to_gmpq(v.metric.m11()), to_gmpq(v.metric.m12()), to_gmpq(v.metric.m22()),
+          to_gmpq(v.point.x()), to_gmpq(v.point.y()), to_gmpq(w.point.x()), to_gmpq(w.point.y()));
+      return {{FT(Gmpq(l[0])), FT(Gmpq(l[1])), FT(Gmpq(l[2]))}};
     }
   };
 

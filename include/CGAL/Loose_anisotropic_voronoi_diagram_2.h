@@ -162,6 +162,17 @@ public:
     return Base::visit(obj, [this](auto h) { return this->owners(h); });
   }
 
+protected:
+  // From the site's anchor (orphans() asks for every site: a walk from the box's side would
+  // cross half the diagram each time); by the base's point location for a site without one
+  // yet (while the copy of a true diagram anchors its sites).
+  std::vector<Face_const_handle> faces_around_site(std::size_t i) const override {
+    if (i >= observer_.anchor.size()) return Base::faces_around_site(i);
+    const Face_set start{observer_.anchor[i]};
+    return this->faces_around(this->sites_[i].point,
+                              Local_point_location(*this->arr_, start, *this->pl_));
+  }
+
 private:
   // The sets and maps an insertion works with hold a few dozen entries: sorted small vectors,
   // which allocate nothing at that size.

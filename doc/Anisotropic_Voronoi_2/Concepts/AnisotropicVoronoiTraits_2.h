@@ -107,7 +107,7 @@ typedef unspecified_type Construct_bisector_coefficients_2;
 A function object with the operator
 `std::array<std::array<FT, 3>, 2> operator()(const Site_2& v, const Site_2& w)`,
 which returns the two linear forms \f$ (a, b, c) \f$, meaning \f$ a x + b y + c \f$, whose
-positivity defines \f$ \mathrm{wedge}(v,w) \f$ (Definition 2):
+positivity defines \f$ \mathrm{wedge}(v,w) \f$ (Definition 2): positive multiples of
 \f$ (q-v)^T M_v (w-v) \f$ and \f$ (q-w)^T M_w (v-w) \f$.
 */
 typedef unspecified_type Construct_wedge_lines_2;

@@ -266,6 +266,8 @@ protected:
   typedef PointLocation<Base_arrangement> Point_location;
   typedef Arr_point_location_result<Base_arrangement> Location;
 
+  virtual ~Voronoi_diagram_base_2() = default;
+
   explicit Voronoi_diagram_base_2(const Box_2& box)
     : box_(box), box_sides_{{{FT(1), FT(0), -box.xmin()}, {FT(1), FT(0), -box.xmax()},
                              {FT(0), FT(1), -box.ymin()}, {FT(0), FT(1), -box.ymax()}}} {
@@ -313,9 +315,15 @@ protected:
     return r;
   }
 
+  /// The faces whose closure contains the point of site i: by point location here; a diagram
+  /// that knows where its sites are can find them near there.
+  virtual std::vector<Face_const_handle> faces_around_site(std::size_t i) const {
+    return faces_around(sites_[i].point);
+  }
+
   /// The faces owned by site i that the site lies in or on the boundary of.
   std::vector<Face_const_handle> faces_at_site(std::size_t i) const {
-    std::vector<Face_const_handle> r = faces_around(sites_[i].point);
+    std::vector<Face_const_handle> r = faces_around_site(i);
     r.erase(std::remove_if(r.begin(), r.end(), [i](Face_const_handle f) {
               return !has_owner(f) || owner(f) != i;
             }), r.end());

@@ -145,6 +145,50 @@ inline Scaled_integer_conic scaled_squared_distance(const Gmpq& m11, const Gmpq&
   return r;
 }
 
+/*!
+ * The linear form (q - v)^T M (w - v) in q of Definition 2 (site v with metric
+ * M = [m11 m12; m12 m22], towards w) as the integers (a, b, c) of a positive multiple
+ * a x + b y + c, without rational arithmetic: with M = N / D and v, w = (V, W) / P (D and P
+ * the lcms of their denominators), g = N (W - V) = D P M (w - v), and D P^2 times the form is
+ * P g^T q - g^T V.
+ */
+inline std::array<Gmpz, 3> scaled_wedge_form(const Gmpq& m11, const Gmpq& m12, const Gmpq& m22,
+                                             const Gmpq& vx, const Gmpq& vy, const Gmpq& wx,
+                                             const Gmpq& wy) {
+  Integer_scratch& s = Integer_scratch::get();
+  mpz_ptr D = s.g, P = s.t, N11 = s.z[0], N12 = s.z[1], N22 = s.z[2], Vx = s.z[3], Vy = s.z[4];
+  mpz_lcm(D, mpq_denref(m11.mpq()), mpq_denref(m12.mpq()));
+  mpz_lcm(D, D, mpq_denref(m22.mpq()));
+  mpz_lcm(P, mpq_denref(vx.mpq()), mpq_denref(vy.mpq()));
+  mpz_lcm(P, P, mpq_denref(wx.mpq()));
+  mpz_lcm(P, P, mpq_denref(wy.mpq()));
+  auto scaled = [](mpz_ptr r, const Gmpq& q, mpz_srcptr l) { // q l, an integer
+    mpz_divexact(r, l, mpq_denref(q.mpq()));
+    mpz_mul(r, r, mpq_numref(q.mpq()));
+  };
+  scaled(N11, m11, D);
+  scaled(N12, m12, D);
+  scaled(N22, m22, D);
+  scaled(Vx, vx, P);
+  scaled(Vy, vy, P);
+  mpz_ptr Ex = s.mu, Ey = s.mv, Gx = s.z[5], Gy = s.g; // (D is no longer needed)
+  scaled(Ex, wx, P);
+  mpz_sub(Ex, Ex, Vx);
+  scaled(Ey, wy, P);
+  mpz_sub(Ey, Ey, Vy);
+  mpz_mul(Gx, N11, Ex);
+  mpz_addmul(Gx, N12, Ey);
+  mpz_mul(Gy, N12, Ex);
+  mpz_addmul(Gy, N22, Ey);
+  std::array<Gmpz, 3> r; // each with its own representation, written in place
+  mpz_mul(r[0].mpz(), P, Gx);
+  mpz_mul(r[1].mpz(), P, Gy);
+  mpz_mul(r[2].mpz(), Gx, Vx);
+  mpz_addmul(r[2].mpz(), Gy, Vy);
+  mpz_neg(r[2].mpz(), r[2].mpz());
+  return r;
+}
+
 /// Multiplies the rationals by the lcm of their denominators and divides by the gcd of the
 /// resulting numerators: the same curve always gives the same integers (the arrangement
 /// kernels cache curve analyses by polynomial).
