@@ -176,11 +176,13 @@ void report(const Options& o, const Input& in, const Diagram& d, double construc
     << " s (construction " << construction << " s)\n";
 }
 
+// The diagram is never freed: the process ends after the report, and freeing the arrangement
+// record by record took a twentieth of a loose run.
 template <class Backend>
 void run(const Options& o, const Input& in, Clock::time_point start) {
   const Clock::time_point t0 = Clock::now();
   if (o.method == "loose") {
-    CGAL::Loose_anisotropic_voronoi_diagram_2<K, Backend> d(in.box);
+    auto& d = *new CGAL::Loose_anisotropic_voronoi_diagram_2<K, Backend>(in.box);
     const std::size_t n = in.sites.size(), every = n >= 2000 ? n / 10 : n + 1;
     for (std::size_t i = 0; i < n; ++i) {
       d.insert(in.sites[i]);
@@ -190,7 +192,8 @@ void run(const Options& o, const Input& in, Clock::time_point start) {
     }
     report(o, in, d, seconds_since(t0), start);
   } else {
-    const CGAL::Anisotropic_voronoi_diagram_2<K, Backend> d(in.sites.begin(), in.sites.end(), in.box);
+    const auto& d =
+        *new CGAL::Anisotropic_voronoi_diagram_2<K, Backend>(in.sites.begin(), in.sites.end(), in.box);
     report(o, in, d, seconds_since(t0), start);
   }
 }
