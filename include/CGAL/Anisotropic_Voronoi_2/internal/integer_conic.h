@@ -82,6 +82,12 @@ inline Integer_conic_coefficients primitive(const Integer_conic_coefficients& z)
   return r;
 }
 
+/// r = q l, for a multiple l of q's denominator.
+inline void scale_to_integer(mpz_ptr r, const Gmpq& q, mpz_srcptr l) {
+  mpz_divexact(r, l, mpq_denref(q.mpq()));
+  mpz_mul(r, r, mpq_numref(q.mpq()));
+}
+
 /// Rational conic coefficients as p / d, with integers p and d > 0 (the lcm of the
 /// denominators): the difference of two such conics needs no rational arithmetic.
 struct Scaled_integer_conic {
@@ -93,12 +99,18 @@ inline Scaled_integer_conic scaled_integer_conic(const std::array<Gmpq, 6>& q) {
   Scaled_integer_conic r; // each Gmpz with its own representation, written in place
   mpz_set_ui(r.d.mpz(), 1);
   for (const Gmpq& x : q) mpz_lcm(r.d.mpz(), r.d.mpz(), mpq_denref(x.mpq()));
-  Gmpz t;
-  for (int i = 0; i < 6; ++i) {
-    mpz_divexact(t.mpz(), r.d.mpz(), mpq_denref(q[i].mpq()));
-    mpz_mul(r.p[i].mpz(), mpq_numref(q[i].mpq()), t.mpz());
-  }
+  for (int i = 0; i < 6; ++i) scale_to_integer(r.p[i].mpz(), q[i], r.d.mpz());
   return r;
+}
+
+/// The metric [m11 m12; m12 m22] as N / D: D the lcm of the denominators, N in integers.
+inline void scaled_metric(const Gmpq& m11, const Gmpq& m12, const Gmpq& m22, mpz_ptr D,
+                          mpz_ptr N11, mpz_ptr N12, mpz_ptr N22) {
+  mpz_lcm(D, mpq_denref(m11.mpq()), mpq_denref(m12.mpq()));
+  mpz_lcm(D, D, mpq_denref(m22.mpq()));
+  scale_to_integer(N11, m11, D);
+  scale_to_integer(N12, m12, D);
+  scale_to_integer(N22, m22, D);
 }
 
 /*!
@@ -112,18 +124,10 @@ inline Scaled_integer_conic scaled_squared_distance(const Gmpq& m11, const Gmpq&
                                                     const Gmpq& wy) {
   Integer_scratch& s = Integer_scratch::get();
   mpz_ptr D = s.g, W = s.t, N11 = s.z[0], N12 = s.z[1], N22 = s.z[2], X = s.z[3], Y = s.z[4];
-  mpz_lcm(D, mpq_denref(m11.mpq()), mpq_denref(m12.mpq()));
-  mpz_lcm(D, D, mpq_denref(m22.mpq()));
+  scaled_metric(m11, m12, m22, D, N11, N12, N22);
   mpz_lcm(W, mpq_denref(wx.mpq()), mpq_denref(wy.mpq()));
-  auto scaled = [](mpz_ptr r, const Gmpq& q, mpz_srcptr l) { // q l, an integer
-    mpz_divexact(r, l, mpq_denref(q.mpq()));
-    mpz_mul(r, r, mpq_numref(q.mpq()));
-  };
-  scaled(N11, m11, D);
-  scaled(N12, m12, D);
-  scaled(N22, m22, D);
-  scaled(X, wx, W);
-  scaled(Y, wy, W);
+  scale_to_integer(X, wx, W);
+  scale_to_integer(Y, wy, W);
   Scaled_integer_conic r; // each Gmpz with its own representation, written in place
   mpz_ptr Gx = s.mu, Gy = s.mv, W2 = s.z[5];
   mpz_mul(Gx, N11, X);
@@ -157,24 +161,16 @@ inline std::array<Gmpz, 3> scaled_wedge_form(const Gmpq& m11, const Gmpq& m12, c
                                              const Gmpq& wy) {
   Integer_scratch& s = Integer_scratch::get();
   mpz_ptr D = s.g, P = s.t, N11 = s.z[0], N12 = s.z[1], N22 = s.z[2], Vx = s.z[3], Vy = s.z[4];
-  mpz_lcm(D, mpq_denref(m11.mpq()), mpq_denref(m12.mpq()));
-  mpz_lcm(D, D, mpq_denref(m22.mpq()));
+  scaled_metric(m11, m12, m22, D, N11, N12, N22);
   mpz_lcm(P, mpq_denref(vx.mpq()), mpq_denref(vy.mpq()));
   mpz_lcm(P, P, mpq_denref(wx.mpq()));
   mpz_lcm(P, P, mpq_denref(wy.mpq()));
-  auto scaled = [](mpz_ptr r, const Gmpq& q, mpz_srcptr l) { // q l, an integer
-    mpz_divexact(r, l, mpq_denref(q.mpq()));
-    mpz_mul(r, r, mpq_numref(q.mpq()));
-  };
-  scaled(N11, m11, D);
-  scaled(N12, m12, D);
-  scaled(N22, m22, D);
-  scaled(Vx, vx, P);
-  scaled(Vy, vy, P);
+  scale_to_integer(Vx, vx, P);
+  scale_to_integer(Vy, vy, P);
   mpz_ptr Ex = s.mu, Ey = s.mv, Gx = s.z[5], Gy = s.g; // (D is no longer needed)
-  scaled(Ex, wx, P);
+  scale_to_integer(Ex, wx, P);
   mpz_sub(Ex, Ex, Vx);
-  scaled(Ey, wy, P);
+  scale_to_integer(Ey, wy, P);
   mpz_sub(Ey, Ey, Vy);
   mpz_mul(Gx, N11, Ex);
   mpz_addmul(Gx, N12, Ey);
