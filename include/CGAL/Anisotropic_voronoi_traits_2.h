@@ -75,8 +75,8 @@ public:
       return {{line(v, w), line(w, v)}};
     }
   private:
-    // (in integers: a diagram's wedge report makes two per Voronoi arc, and rational
-    // arithmetic made that a tenth of a loose diagram's construction)
+    // (in integers, without a gcd per rational operation: a diagram's wedge report makes two
+    // per Voronoi arc)
     static std::array<FT, 3> line(const Site_2& v, const Site_2& w) {
       using Anisotropic_Voronoi_2::internal::to_gmpq;
       const std::array<Gmpz, 3> l = Anisotropic_Voronoi_2::internal::scaled_wedge_form(

@@ -266,7 +266,7 @@ protected:
   typedef PointLocation<Base_arrangement> Point_location;
   typedef Arr_point_location_result<Base_arrangement> Location;
 
-  virtual ~Voronoi_diagram_base_2() = default;
+  ~Voronoi_diagram_base_2() = default; // (protected: a diagram is not deleted through its base)
 
   explicit Voronoi_diagram_base_2(const Box_2& box)
     : box_(box), box_sides_{{{FT(1), FT(0), -box.xmin()}, {FT(1), FT(0), -box.xmax()},
