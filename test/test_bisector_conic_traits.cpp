@@ -771,8 +771,8 @@ std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
 
 // The interval test that most lines fail (they keep one sign along the arc) agrees with the
 // exact path: on the bisector arcs of random sites, for the wedge lines of each pair, lines
-// through a rational interior point of the arc (which meet it), lines through a rational point
-// next to its end, and random lines.
+// through a rational point next to an interior point of the arc (most of them cross it there),
+// a line through a rational point next to its left end, and random lines.
 TEST(BisectorConicBackend, LineMeetsInteriorAgreesWithTheExactPath) {
   const AV::Bisector_conic_backend<K> backend;
   const std::vector<Site> s = random_sites(11, 8);
