@@ -770,9 +770,12 @@ std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
 }
 
 // The interval test that most lines fail (they keep one sign along the arc) agrees with the
-// exact path: on the bisector arcs of random sites, for the wedge lines of each pair, lines
+// exact path: on the bisector arcs of random sites, for the wedge lines of each pair (with the
+// enclosures of the wedge's rational forms, of which the lines are positive multiples), lines
 // through a rational point next to an interior point of the arc (most of them cross it there),
-// a line through a rational point next to its left end, and random lines.
+// a line through a rational point next to its left end, and random lines (these with the
+// enclosures of the line divided by 7). The exact line is asked only when the enclosures do
+// not decide.
 TEST(BisectorConicBackend, LineMeetsInteriorAgreesWithTheExactPath) {
   const AV::Bisector_conic_backend<K> backend;
   const std::vector<Site> s = random_sites(11, 8);
@@ -780,35 +783,48 @@ TEST(BisectorConicBackend, LineMeetsInteriorAgreesWithTheExactPath) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> small(-9, 9);
   typedef std::array<FT, 3> Line;
-  int cases = 0, meeting = 0, missing = 0;
+  typedef std::array<CGAL::Interval_nt<>, 3> Enclosure;
+  auto seventh = [](const Line& l) {
+    Enclosure r;
+    for (int i = 0; i < 3; ++i) r[i] = CGAL::Interval_nt<>(CGAL::to_interval(l[i] / 7));
+    return r;
+  };
+  int cases = 0, meeting = 0, missing = 0, asked = 0, decided = 0;
   for (int a = 0; a < 8; ++a)
     for (int b = a + 1; b < 8; ++b)
       for (const Arc& arc : bisector_arcs(s, a, b)) {
         if (arc.is_vertical()) continue; // (the filter is for curved arcs)
-        std::vector<Line> lines;
-        for (const auto& l : wedge_lines(s[a], s[b])) lines.push_back(l);
+        std::vector<std::pair<Line, Enclosure>> lines;
+        const AV::internal::Wedge_2<K> wedge(s[a], s[b]);
+        for (int k : {0, 1}) lines.emplace_back(wedge_lines(s[a], s[b])[k], wedge.intervals(k));
         const Point q = backend.interior_point(arc); // rational x, and a y of q's branch
         const FT qx(q.x().rational_value()), qy(Q(q.y_interval().inf()));
+        auto add = [&](const Line& l) { lines.emplace_back(l, seventh(l)); };
         for (int k = 0; k < 4; ++k) {
           const FT u(small(rng)), v(small(rng) | 1); // (v != 0: not vertical)
-          lines.push_back({u, v, -(u * qx + v * qy)}); // through (qx, qy), next to q
-          lines.push_back({FT(small(rng)), FT(small(rng)), FT(small(rng))});
+          add({u, v, -(u * qx + v * qy)}); // through (qx, qy), next to q
+          add({FT(small(rng)), FT(small(rng)), FT(small(rng))});
         }
         const Point& e = arc.left();
         const FT ex(Q(e.x_interval().inf())), ey(Q(e.y_interval().sup()));
-        lines.push_back({FT(1), FT(1), -(ex + ey)}); // next to the left end
+        add({FT(1), FT(1), -(ex + ey)}); // next to the left end
         auto no_conic = []() -> const std::array<FT, 6>& {
           ADD_FAILURE() << "the bisector backend asked for the conic";
           static const std::array<FT, 6> none{};
           return none;
         };
-        for (const Line& l : lines) {
+        for (const auto& le : lines) {
+          const Line& l = le.first;
           if (l[0] == 0 && l[1] == 0) continue;
+          auto line = [&]() -> const Line& { ++asked; return l; };
           AV::Bisector_conic_filter::set_exact_only(true);
-          const bool exact = backend.line_meets_interior(l, arc, no_conic);
+          const bool exact = backend.line_meets_interior(le.second, line, arc, no_conic);
           AV::Bisector_conic_filter::set_exact_only(false);
-          EXPECT_EQ(backend.line_meets_interior(l, arc, no_conic), exact)
+          asked = 0;
+          const bool filtered = backend.line_meets_interior(le.second, line, arc, no_conic);
+          EXPECT_EQ(filtered, exact)
               << "sites " << a << ", " << b << ": line " << l[0] << " " << l[1] << " " << l[2];
+          if (!filtered && asked == 0) ++decided;
           ++cases;
           ++(exact ? meeting : missing);
         }
@@ -816,6 +832,7 @@ TEST(BisectorConicBackend, LineMeetsInteriorAgreesWithTheExactPath) {
   EXPECT_GT(cases, 500);
   EXPECT_GT(meeting, 100);
   EXPECT_GT(missing, 100);
+  EXPECT_GT(decided, missing / 2); // (most lines that miss it are told by the enclosures)
 }
 
 // A Voronoi vertex of three sites, made as a crossing of the bisectors of (0, 1) and (1, 2),

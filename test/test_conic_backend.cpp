@@ -293,7 +293,11 @@ TEST(Backends, IntegerEntryPointsAgreeWithRationalOnes) {
 TEST(ConicBackend, LineMeetsInterior) {
   typedef std::array<FT, 3> Line;
   auto meets = [](const Line& l, const Arc& a, const Conic& c) {
-    return backend.line_meets_interior(l, a, [&c]() -> const Conic& { return c; });
+    const std::array<CGAL::Interval_nt<>, 3> approx = {{CGAL::Interval_nt<>(CGAL::to_interval(l[0])),
+                                                         CGAL::Interval_nt<>(CGAL::to_interval(l[1])),
+                                                         CGAL::Interval_nt<>(CGAL::to_interval(l[2]))}};
+    return backend.line_meets_interior(approx, [&l]() -> const Line& { return l; }, a,
+                                       [&c]() -> const Conic& { return c; });
   };
   const Conic circle = {1, 0, 1, -4, -4, 7};
   const std::vector<Arc> halves = arcs(circle);

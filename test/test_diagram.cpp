@@ -267,9 +267,8 @@ TEST(Diagram, WedgeAtExactPointsAgreesWithRationalPredicate) {
   const std::vector<Site> s = random_sites(5, 6);
   Diagram::Envelope_traits traits(K::Iso_rectangle_2(Point(0, 0), Point(1, 1)));
   auto exact = [&](const Site& v, const Site& w, const Diagram::Arr_point_2& q) {
-    namespace internal = CGAL::Anisotropic_Voronoi_2::internal;
-    return internal::in_wedge(internal::wedge_forms(Diagram::Geom_traits().construct_wedge_lines_2_object()(v, w)),
-                              traits.backend(), q, traits.backend().to_interval(q));
+    return CGAL::Anisotropic_Voronoi_2::internal::Wedge_2<K>(v, w).contains(
+        traits.backend(), q, traits.backend().to_interval(q));
   };
   const auto rational = Diagram::Geom_traits().has_on_wedge_2_object();
   std::mt19937 rng(6);

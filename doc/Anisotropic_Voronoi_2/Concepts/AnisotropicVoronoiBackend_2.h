@@ -165,17 +165,20 @@ Whether `cv` is a vertical segment.
 bool is_vertical(const X_monotone_curve_2& cv) const;
 
 /*!
-Whether the line \f$ l_0 x + l_1 y + l_2 = 0 \f$ meets the relative interior of `cv`
-(a tangency counts). `conic()` returns the `Conic_coefficients` of the conic that `cv` lies on
-(computing them costs rational arithmetic: call it only if needed); a model may use it to find
-the candidate meeting points as the roots of the conic restricted to the line. With
-`sign_at()` at `interior_point()`, this decides whether a whole Voronoi arc is wedged
+Whether the line \f$ l_0 x + l_1 y + l_2 = 0 \f$, with `l = line()` (a
+`const std::array<FT, 3>&`), meets the relative interior of `cv` (a tangency counts). `approx`
+holds intervals enclosing the coefficients of a positive multiple of `l` (the same line with
+the same sides): a model may decide from them alone, and should then not call `line()`, which
+makes the exact coefficients. `conic()` returns the `Conic_coefficients` of the conic that
+`cv` lies on (computing them costs rational arithmetic: call it only if needed); a model may
+use it to find the candidate meeting points as the roots of the conic restricted to the line.
+With `sign_at()` at `interior_point()`, this decides whether a whole Voronoi arc is wedged
 (Definition 3): the arc lies in the open wedge iff one interior point does and neither line
 bounding the wedge meets its interior.
 */
-template <class ConicFunction>
-bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                         const ConicFunction& conic) const;
+template <class LineFunction, class ConicFunction>
+bool line_meets_interior(const std::array<Interval_nt<>, 3>& approx, const LineFunction& line,
+                         const X_monotone_curve_2& cv, const ConicFunction& conic) const;
 
 /// @}
 

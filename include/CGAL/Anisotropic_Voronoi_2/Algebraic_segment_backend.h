@@ -194,14 +194,15 @@ public:
   bool is_vertical(const X_monotone_curve_2& cv) const { return cv.is_vertical(); }
 
   /*!
-   * Does the line a x + b y + c = 0 meet the relative interior of cv (tangency included)?
-   * The candidates are the real roots of the conic() cv lies on, restricted to the line; a
+   * Does the line a x + b y + c = 0, (a, b, c) = line(), meet the relative interior of cv
+   * (tangency included)? The candidates are the real roots of the conic() cv lies on, restricted to the line; a
    * candidate x in the open x-range of cv is a meeting point iff the line vanishes at the point
    * of cv there.
    */
-  template <class ConicFunction>
-  bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                           const ConicFunction& conic) const {
+  template <class LineFunction, class ConicFunction>
+  bool line_meets_interior(const std::array<Interval_nt<>, 3>&, const LineFunction& line,
+                           const X_monotone_curve_2& cv, const ConicFunction& conic) const {
+    const std::array<FT, 3>& l = line();
     const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
     if (cv.is_vertical()) { // l is linear along cv: opposite signs at the ends, or l = 0 on cv
       const Sign s0 = sign_at(lin, cv.curve_end(ARR_MIN_END)),

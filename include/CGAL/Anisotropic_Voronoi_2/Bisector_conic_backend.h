@@ -142,30 +142,32 @@ public:
   bool is_vertical(const X_monotone_curve_2& cv) const { return cv.is_vertical(); }
 
   /*!
-   * Does the line a x + b y + c = 0 meet the relative interior of cv (tangency included)?
-   * Along a vertical segment the line is linear; otherwise the candidates are the roots of
-   * the resultant of cv's support and the line in the open x-range of cv, and a candidate is
-   * a meeting point iff cv and the line have the same y there. Most lines keep away from the
-   * arc: intervals tell that first.
+   * Does the line a x + b y + c = 0, (a, b, c) = line(), meet the relative interior of cv
+   * (tangency included)? Along a vertical segment the line is linear; otherwise the candidates
+   * are the roots of the resultant of cv's support and the line in the open x-range of cv, and
+   * a candidate is a meeting point iff cv and the line have the same y there. Most lines keep
+   * away from the arc: the enclosures `approx` (of a positive multiple of line()) tell that
+   * first, and then line() is not called.
    */
-  template <class ConicFunction> // (cv's support is at hand)
-  bool line_meets_interior(const std::array<FT, 3>& l, const X_monotone_curve_2& cv,
-                           const ConicFunction&) const {
-    if (!cv.is_vertical() && !Bisector_conic_filter::exact_only() && line_keeps_sign_on(l, cv))
+  template <class LineFunction, class ConicFunction> // (cv's support is at hand)
+  bool line_meets_interior(const std::array<Interval_nt<>, 3>& approx, const LineFunction& line,
+                           const X_monotone_curve_2& cv, const ConicFunction&) const {
+    if (!cv.is_vertical() && !Bisector_conic_filter::exact_only() && line_keeps_sign_on(approx, cv))
       return false;
+    const std::array<FT, 3>& l = line();
     const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
     if (cv.is_vertical()) {
       const Sign s0 = sign_at(lin, cv.left()), s1 = sign_at(lin, cv.right());
       return s0 * s1 < 0 || (s0 == ZERO && s1 == ZERO);
     }
     const std::array<Gmpz, 6> z = internal::primitive_integer_coefficients(lin);
-    const auto line = std::make_shared<const Conic_2>(z);
-    if (line->degree_in_y() == 0) { // x = x0 crosses cv iff x0 is inside its x-range
+    const auto line_conic = std::make_shared<const Conic_2>(z);
+    if (line_conic->degree_in_y() == 0) { // x = x0 crosses cv iff x0 is inside its x-range
       const Algebraic_x x0(Rational(-z[5], z[3]));
       return compare(cv.left().x(), x0) == SMALLER && compare(x0, cv.right().x()) == SMALLER;
     }
-    const Y_formula on_line(line, 0);
-    const auto r = internal::bisector_conic::resultant_y(*cv.support(), *line);
+    const Y_formula on_line(line_conic, 0);
+    const auto r = internal::bisector_conic::resultant_y(*cv.support(), *line_conic);
     if (internal::bisector_conic::is_zero(r)) // the line is a component of the support
       return compare_y(cv.y(), on_line,
                        internal::bisector_conic::x_between(cv.left().x(), cv.right().x())) == EQUAL;
@@ -179,15 +181,14 @@ public:
 private:
   typedef typename Arr_traits::Conic_2 Conic_2;
 
-  // Whether a x + b y + c certainly has one sign, not zero, on the whole non-vertical arc cv:
-  // it has one on the enclosure of cv over each piece of its x-range (the pieces halved where
-  // one does not tell, down to 64 of them), and then the same on all, the arc being connected.
-  static bool line_keeps_sign_on(const std::array<FT, 3>& l, const X_monotone_curve_2& cv) {
+  // Whether a x + b y + c, with (a, b, c) in the intervals l, certainly has one sign, not
+  // zero, on the whole non-vertical arc cv: it has one on the enclosure of cv over each piece
+  // of its x-range (the pieces halved where one does not tell, down to 64 of them), and then
+  // the same on all, the arc being connected.
+  static bool line_keeps_sign_on(const std::array<Interval_nt<>, 3>& l, const X_monotone_curve_2& cv) {
     typedef internal::Fast_interval I;
     const internal::Upward_rounding upward; // for all the enclosures
-    const I a = internal::fast(Interval_nt<>(CGAL::to_interval(l[0]))),
-            b = internal::fast(Interval_nt<>(CGAL::to_interval(l[1]))),
-            c = internal::fast(Interval_nt<>(CGAL::to_interval(l[2])));
+    const I a = internal::fast(l[0]), b = internal::fast(l[1]), c = internal::fast(l[2]);
     boost::container::small_vector<std::pair<double, double>, 8> todo = {
         {cv.left().x_interval().inf(), cv.right().x_interval().sup()}};
     int budget = 64;

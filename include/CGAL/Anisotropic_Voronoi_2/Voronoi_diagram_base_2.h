@@ -7,6 +7,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/Env_paraboloid_traits_3.h>
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Wedge_2.h>
 #include <CGAL/Arr_trapezoid_ric_point_location.h>
 #include <CGAL/envelope_3.h>
 
@@ -144,13 +145,15 @@ public:
   }
 
   /// Voronoi vertices: vertices strictly inside the box around which three or more sites own
-  /// faces.
+  /// faces (found once until the diagram changes: the wedge report and the dual ask too).
   std::vector<Vertex_const_handle> voronoi_vertices() const {
-    std::vector<Vertex_const_handle> r;
-    for (auto v = arr_->vertices_begin(); v != arr_->vertices_end(); ++v)
-      if (owners(Vertex_const_handle(v)).size() >= 3 && !on_box_boundary(Vertex_const_handle(v)))
-        r.push_back(v);
-    return r;
+    if (!voronoi_vertices_) {
+      voronoi_vertices_.emplace();
+      for (auto v = arr_->vertices_begin(); v != arr_->vertices_end(); ++v)
+        if (owners(Vertex_const_handle(v)).size() >= 3 && !on_box_boundary(Vertex_const_handle(v)))
+          voronoi_vertices_->push_back(v);
+    }
+    return *voronoi_vertices_;
   }
 
   /// Voronoi arcs: edges inside the box (not on its sides), one halfedge each.
@@ -205,15 +208,17 @@ public:
     for_each_pair(owners(e), [&](std::size_t i, std::size_t j) {
       if (!ok || sites_[i].metric == sites_[j].metric) return;
       if (!q) q = b.interior_point(e->curve());
-      const internal::Wedge_forms_2<FT>& w = wedge_forms(i, j);
-      if (!internal::in_wedge(w, b, *q, b.to_interval(*q))) return void(ok = false);
+      const Wedge& w = wedge(i, j);
+      if (!w.contains(b, *q, b.to_interval(*q))) return void(ok = false);
       boost::optional<typename Backend::Conic_coefficients> f; // (if the backend asks)
       auto bisector = [&]() -> const typename Backend::Conic_coefficients& {
         if (!f) f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
         return *f;
       };
-      for (const internal::Linear_form_2<FT>& l : w)
-        ok = ok && !b.line_meets_interior(l.coefficients(), e->curve(), bisector);
+      for (int k : {0, 1})
+        ok = ok && !b.line_meets_interior(
+                       w.intervals(k), [&]() -> const std::array<FT, 3>& { return w.coefficients(k); },
+                       e->curve(), bisector);
     });
     return ok;
   }
@@ -225,7 +230,7 @@ public:
     bool ok = true;
     for_each_pair(owners(v), [&](std::size_t i, std::size_t j) {
       ok = ok && (sites_[i].metric == sites_[j].metric ||
-                  internal::in_wedge(wedge_forms(i, j), backend(), v->point(), box));
+                  wedge(i, j).contains(backend(), v->point(), box));
     });
     return ok;
   }
@@ -344,6 +349,7 @@ protected:
   /// Forget what was derived from the arrangement (after it changed).
   void invalidate() {
     home_.reset();
+    voronoi_vertices_.reset();
     wedge_report_.reset();
   }
 
@@ -366,13 +372,13 @@ private:
     return *home_;
   }
 
+  typedef internal::Wedge_2<K> Wedge;
+
   // The wedge of sites i and j, kept: a mesher's every scan asks it at every Voronoi vertex.
-  const internal::Wedge_forms_2<FT>& wedge_forms(std::size_t i, std::size_t j) const {
+  const Wedge& wedge(std::size_t i, std::size_t j) const {
     const auto key = std::make_pair(i, j);
-    auto it = wedge_forms_.find(key);
-    if (it == wedge_forms_.end())
-      it = wedge_forms_.emplace(key, internal::wedge_forms(Geom_traits().construct_wedge_lines_2_object()(
-                                         sites_[i], sites_[j]))).first;
+    auto it = wedges_.find(key);
+    if (it == wedges_.end()) it = wedges_.emplace(key, Wedge(sites_[i], sites_[j])).first;
     return it->second;
   }
 
@@ -389,8 +395,9 @@ private:
   }
 
   mutable boost::optional<std::set<Face_const_handle>> home_;
+  mutable boost::optional<std::vector<Vertex_const_handle>> voronoi_vertices_;
   mutable boost::optional<Wedge_report> wedge_report_;
-  mutable std::map<std::pair<std::size_t, std::size_t>, internal::Wedge_forms_2<FT>> wedge_forms_;
+  mutable std::map<std::pair<std::size_t, std::size_t>, Wedge> wedges_;
 };
 
 } // namespace Anisotropic_Voronoi_2

@@ -46,23 +46,6 @@ private:
   std::array<Interval_nt<>, 3> approx_;
 };
 
-/// The two forms whose positivity defines a wedge (Definition 2), as
-/// Construct_wedge_lines_2 gives them.
-template <class FT>
-using Wedge_forms_2 = std::array<Linear_form_2<FT>, 2>;
-
-template <class FT>
-Wedge_forms_2<FT> wedge_forms(const std::array<std::array<FT, 3>, 2>& lines) {
-  return {{Linear_form_2<FT>(lines[0]), Linear_form_2<FT>(lines[1])}};
-}
-
-/// Is p (of the backend's arrangement, with interval box `box`) inside the open wedge?
-template <class FT, class Backend>
-bool in_wedge(const Wedge_forms_2<FT>& w, const Backend& backend, const typename Backend::Point_2& p,
-              const std::array<Interval_nt<>, 2>& box) {
-  return w[0].sign_at(backend, p, box) == POSITIVE && w[1].sign_at(backend, p, box) == POSITIVE;
-}
-
 } // namespace internal
 } // namespace Anisotropic_Voronoi_2
 } // namespace CGAL
