@@ -40,6 +40,7 @@ inline boost::optional<Gmpq> parse_decimal(const std::string& s) {
   const bool negative = i < s.size() && s[i] == '-';
   if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
   std::string digits; // mantissa without the point
+  digits.reserve(s.size());
   std::size_t frac_digits = 0;
   for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) digits += s[i];
   if (i < s.size() && s[i] == '.')
@@ -59,13 +60,20 @@ inline boost::optional<Gmpq> parse_decimal(const std::string& s) {
     if (exp_negative) exponent = -exponent;
   }
   if (i != s.size()) return boost::none;
-  Gmpz mantissa;
-  mpz_set_str(mantissa.mpz(), digits.c_str(), 10);
-  if (negative) mantissa = -mantissa;
+  Gmpq r; // (its own representation, written in place: a site file holds thousands)
+  const mpz_ptr num = mpq_numref(r.mpq()), den = mpq_denref(r.mpq());
+  mpz_set_str(num, digits.c_str(), 10);
+  if (negative) mpz_neg(num, num);
   const long shift = exponent - static_cast<long>(frac_digits);
-  Gmpz power;
-  mpz_ui_pow_ui(power.mpz(), 10, static_cast<unsigned long>(shift < 0 ? -shift : shift));
-  return shift < 0 ? Gmpq(mantissa, power) : Gmpq(mantissa * power);
+  if (shift < 0) {
+    mpz_ui_pow_ui(den, 10, static_cast<unsigned long>(-shift));
+    mpq_canonicalize(r.mpq());
+  } else {
+    mpz_ui_pow_ui(den, 10, static_cast<unsigned long>(shift)); // (den as scratch)
+    mpz_mul(num, num, den);
+    mpz_set_ui(den, 1);
+  }
+  return r;
 }
 
 namespace internal {
