@@ -47,7 +47,8 @@ struct Largest_violator_first {
   bool operator()(double key_a, double key_b) const { return key_a > key_b; }
 };
 
-/// Violators in the order the scan of the diagram finds them.
+/// Violators in the order of the scan of the diagram, which lists them by their owners (the
+/// sorted indices of the sites around them, compared lexicographically).
 struct Violators_in_scan_order {
   bool operator()(double, double) const { return false; }
 };
@@ -244,19 +245,24 @@ public:
    * The dual of the diagram restricted to Omega (Theorem 7): one counterclockwise triangle per
    * Voronoi vertex in the closure of Omega (a fan for a vertex of degree above three) whose
    * centroid lies in Omega; the sites as vertices; the subsegments as segments; the region
-   * attribute of each triangle when X has regions.
+   * attribute of each triangle when X has regions. Each triangle starts at its smallest
+   * vertex index, and they are in lexicographic order.
    */
   Mesh mesh() const {
     Mesh m;
     for (const Site_2& s : diagram_->sites()) m.vertices.push_back(s.point);
     m.vertex_markers = marker_;
     for_each_voronoi_vertex_in_domain([&](Vertex, const std::vector<std::size_t>& o) {
-      for (const Triangle& t : fan(o)) {
-        if (domain_.side(centroid(t)) != ON_BOUNDED_SIDE) continue;
-        m.triangles.push_back(t);
-        if (!X_.regions.empty()) m.triangle_attributes.push_back(domain_.attribute(centroid(t)));
-      }
+      for (Triangle t : fan(o))
+        if (domain_.side(centroid(t)) == ON_BOUNDED_SIDE) {
+          std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+          m.triangles.push_back(t);
+        }
     });
+    // (in one order for one mesh: the diagram's vertex order is not, as in scan())
+    std::sort(m.triangles.begin(), m.triangles.end());
+    if (!X_.regions.empty())
+      for (const Triangle& t : m.triangles) m.triangle_attributes.push_back(domain_.attribute(centroid(t)));
     for (const Subsegment& s : subs_)
       if (s.alive) {
         m.segments.push_back({{s.a, s.b}});
@@ -535,6 +541,14 @@ private:
       found.push_back(violator_at(diagram_->backend().to_interval(v->point()), o, false));
     });
     if (found.empty()) scan_arcs(found);
+    // The scan's order, by owners: the order of the diagram's vertices and arcs depends on
+    // the addresses its insertions met (so on what the process allocated before), and the
+    // policy's ties would too.
+    std::sort(found.begin(), found.end(), [](const Violator& a, const Violator& b) {
+      if (a.owners != b.owners) return a.owners < b.owners;
+      if (a.box[0].inf() != b.box[0].inf()) return a.box[0].inf() < b.box[0].inf();
+      return a.box[1].inf() < b.box[1].inf();
+    });
     std::stable_sort(found.begin(), found.end(),
                      [](const Violator& a, const Violator& b) { return Policy()(a.key, b.key); });
     violators_.assign(found.begin(), found.end());
