@@ -208,7 +208,7 @@ public:
     for_each_pair(owners(e), [&](std::size_t i, std::size_t j) {
       if (!ok || sites_[i].metric == sites_[j].metric) return;
       if (!q) q = b.interior_point(e->curve());
-      const Wedge& w = wedge(i, j);
+      const Wedge w = wedge(i, j);
       if (!w.contains(b, *q, b.to_interval(*q))) return void(ok = false);
       boost::optional<typename Backend::Conic_coefficients> f; // (if the backend asks)
       auto bisector = [&]() -> const typename Backend::Conic_coefficients& {
@@ -374,13 +374,7 @@ private:
 
   typedef internal::Wedge_2<K> Wedge;
 
-  // The wedge of sites i and j, kept: a mesher's every scan asks it at every Voronoi vertex.
-  const Wedge& wedge(std::size_t i, std::size_t j) const {
-    const auto key = std::make_pair(i, j);
-    auto it = wedges_.find(key);
-    if (it == wedges_.end()) it = wedges_.emplace(key, Wedge(sites_[i], sites_[j])).first;
-    return it->second;
-  }
+  Wedge wedge(std::size_t i, std::size_t j) const { return Wedge(sites_[i], sites_[j]); }
 
   static std::vector<std::size_t> sorted_unique(std::vector<std::size_t> r) {
     std::sort(r.begin(), r.end());
@@ -397,7 +391,6 @@ private:
   mutable boost::optional<std::set<Face_const_handle>> home_;
   mutable boost::optional<std::vector<Vertex_const_handle>> voronoi_vertices_;
   mutable boost::optional<Wedge_report> wedge_report_;
-  mutable std::map<std::pair<std::size_t, std::size_t>, Wedge> wedges_;
 };
 
 } // namespace Anisotropic_Voronoi_2

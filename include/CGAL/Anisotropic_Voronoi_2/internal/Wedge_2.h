@@ -1,13 +1,14 @@
 // The wedge of two sites (Definition 2) for exact tests at points of the arrangement. A
 // diagram's wedge report tests every Voronoi arc and vertex, and an interval box of the point
-// mostly decides: the wedge keeps enclosures of its two forms, computed in interval arithmetic
-// from the sites, and makes the exact forms (Construct_wedge_lines_2, integers) only for a
-// test that the enclosures leave open.
+// mostly decides: the wedge encloses its two forms in interval arithmetic from the sites and
+// makes the exact forms (Construct_wedge_lines_2, integers) only for a test that the
+// enclosures leave open. That is cheap enough to make one for each test, without a cache.
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_WEDGE_2_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_WEDGE_2_H
 
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
@@ -27,8 +28,12 @@ public:
   typedef typename Geom_traits::Site_2 Site_2;
   typedef std::array<Interval_nt<>, 3> Form_intervals;
 
-  /// wedge(v, w): form 0 is (q - v)^T M_v (w - v), form 1 is (q - w)^T M_w (v - w).
-  Wedge_2(const Site_2& v, const Site_2& w) : v_(v), w_(w), approx_{{enclose(v, w), enclose(w, v)}} {}
+  /// wedge(v, w): form 0 is (q - v)^T M_v (w - v), form 1 is (q - w)^T M_w (v - w). The
+  /// wedge refers to the sites: they must outlive it.
+  Wedge_2(const Site_2& v, const Site_2& w) : v_(v), w_(w) {
+    const Upward_rounding upward; // for all the enclosures
+    approx_ = {{enclose(v, w), enclose(w, v)}};
+  }
 
   /// Enclosures of the coefficients (a, b, c) of form k, a x + b y + c; of a positive multiple
   /// of coefficients(k), so with the same sign everywhere.
@@ -41,10 +46,13 @@ public:
   template <class Backend>
   Sign sign_at(int k, const Backend& backend, const typename Backend::Point_2& p,
                const std::array<Interval_nt<>, 2>& box) const {
-    const Form_intervals& l = approx_[k];
-    const Interval_nt<> r = l[0] * box[0] + l[1] * box[1] + l[2];
-    if (r.inf() > 0) return POSITIVE;
-    if (r.sup() < 0) return NEGATIVE;
+    {
+      const Upward_rounding upward;
+      const Form_intervals& l = approx_[k];
+      const Fast_interval r = fast(l[0]) * fast(box[0]) + fast(l[1]) * fast(box[1]) + fast(l[2]);
+      if (r.inf() > 0) return POSITIVE;
+      if (r.sup() < 0) return NEGATIVE;
+    }
     return exact()[k].sign_at(backend, p, box);
   }
 
@@ -56,13 +64,17 @@ public:
   }
 
 private:
-  // (q - v)^T M_v (w - v) = a x + b y + c with (a, b) = M_v (w - v), c = -(a, b) . v
+  // (q - v)^T M_v (w - v) = a x + b y + c with (a, b) = M_v (w - v), c = -(a, b) . v; while
+  // an Upward_rounding is alive.
   static Form_intervals enclose(const Site_2& v, const Site_2& w) {
-    auto I = [](const FT& x) { return Interval_nt<>(internal::to_interval(x)); };
-    const Interval_nt<> vx = I(v.point.x()), vy = I(v.point.y()), dx = I(w.point.x()) - vx,
+    auto I = [](const FT& x) {
+      const std::pair<double, double> i = internal::to_interval(x);
+      return Fast_interval(i.first, i.second);
+    };
+    const Fast_interval vx = I(v.point.x()), vy = I(v.point.y()), dx = I(w.point.x()) - vx,
                         dy = I(w.point.y()) - vy, m12 = I(v.metric.m12()),
                         a = I(v.metric.m11()) * dx + m12 * dy, b = m12 * dx + I(v.metric.m22()) * dy;
-    return {{a, b, -(a * vx + b * vy)}};
+    return {{safe(a), safe(b), safe(-(a * vx + b * vy))}};
   }
 
   const std::array<Linear_form_2<FT>, 2>& exact() const {
@@ -74,7 +86,7 @@ private:
     return *exact_;
   }
 
-  Site_2 v_, w_; // (handles: copies share the numbers)
+  const Site_2 &v_, &w_;
   std::array<Form_intervals, 2> approx_;
   mutable boost::optional<std::array<Linear_form_2<FT>, 2>> exact_;
 };
