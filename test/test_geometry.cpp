@@ -410,8 +410,9 @@ TEST(ArcBounds, EnclosuresOverBoxesHoldAndAreTight) {
 
 // internal::to_interval of a Gmpq (without MPFR) against CGAL's (MPFR, correctly rounded):
 // both enclose q exactly, in every rounding mode, with the same width (a point exactly when q
-// is a double, else one ulp), on doubles, thirds, sevenths of huge and tiny numbers, and
-// numbers beyond the normal doubles.
+// is a double, else one ulp), on doubles, thirds, sevenths of huge and tiny numbers, numbers
+// beyond the normal doubles, and dyadic numbers of more than 53 bits (a double plus a much
+// smaller one: no division).
 TEST(ArcBounds, RationalIntervalsWithoutMpfrAreTight) {
   namespace I = AV::internal;
   std::mt19937 rng(9);
@@ -420,7 +421,8 @@ TEST(ArcBounds, RationalIntervalsWithoutMpfrAreTight) {
   int points = 0, wide = 0, misses = 0;
   for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD})
     for (int k = 0; k < 3000; ++k) {
-      const FT q = FT(std::ldexp(U(rng), E(rng) / (k % 3 == 0 ? 1 : 4))) / D(rng) * (k % 5 == 0 ? FT(std::ldexp(1.0, 600)) : FT(1));
+      FT q = FT(std::ldexp(U(rng), E(rng) / (k % 3 == 0 ? 1 : 4))) / D(rng) * (k % 5 == 0 ? FT(std::ldexp(1.0, 600)) : FT(1));
+      if (k % 7 == 0) q = FT(std::ldexp(U(rng), E(rng) / 4)) * (1 + FT(std::ldexp(U(rng), -60)));
       CGAL::FPU_set_cw(mode);
       const std::pair<double, double> ours = I::to_interval(q);
       CGAL::FPU_set_cw(CGAL_FE_TONEAREST);

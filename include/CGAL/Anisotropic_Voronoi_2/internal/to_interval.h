@@ -24,15 +24,24 @@ std::pair<double, double> to_interval(const NT& v) {
  * rounds a Gmpq through an mpfr_t, whose allocation cost 7% of the isotropic mesher
  * benchmark): mpq_get_d truncates toward zero, so n / d lies between that double and the next
  * one away from zero; the interval is a point when d is a power of two and n has at most 53
- * bits from its first one to its last (then n / d is a double). Values beyond the normal range
- * of doubles go to CGAL's conversion.
+ * bits from its first one to its last (then n / d is a double). A power of two d needs no
+ * division: mpz_get_d truncates n too, and the scaling by d is exact in the normal range
+ * (mpq_get_d's division was most of the wedge report's enclosures of dyadic sites). Values
+ * beyond the normal range of doubles go to CGAL's conversion.
  */
 inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d) {
   if (mpz_sgn(n) == 0) return {0.0, 0.0};
-  mpq_t q; // (a view of n / d: mpq_get_d does not ask for lowest terms)
-  *mpq_numref(q) = *n;
-  *mpq_denref(q) = *d;
-  const double v = mpq_get_d(q);
+  const mp_bitcnt_t twos = mpz_scan1(d, 0);
+  const bool dyadic = twos + 1 == mpz_sizeinbase(d, 2);
+  double v;
+  if (dyadic && twos < 2000) {
+    v = std::ldexp(mpz_get_d(n), -static_cast<int>(twos));
+  } else {
+    mpq_t q; // (a view of n / d: mpq_get_d does not ask for lowest terms)
+    *mpq_numref(q) = *n;
+    *mpq_denref(q) = *d;
+    v = mpq_get_d(q);
+  }
   if (!(std::abs(v) >= 1e-290 && std::abs(v) <= 1e290)) {
     Gmpq r;
     mpq_set_num(r.mpq(), n);
@@ -40,8 +49,7 @@ inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d) {
     mpq_canonicalize(r.mpq());
     return CGAL::to_interval(r);
   }
-  if (mpz_sizeinbase(n, 2) - mpz_scan1(n, 0) <= 53 && mpz_scan1(d, 0) + 1 == mpz_sizeinbase(d, 2))
-    return {v, v};
+  if (dyadic && mpz_sizeinbase(n, 2) - mpz_scan1(n, 0) <= 53) return {v, v};
   const double away = std::nextafter(v, v > 0 ? std::numeric_limits<double>::infinity()
                                               : -std::numeric_limits<double>::infinity());
   return v > 0 ? std::make_pair(v, away) : std::make_pair(away, v);
