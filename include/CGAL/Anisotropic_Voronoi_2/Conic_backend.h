@@ -170,9 +170,10 @@ public:
 
   /*!
    * Does the line a x + b y + c = 0, (a, b, c) = line(), meet the relative interior of cv
-   * (tangency included)? `conic()` is the curve cv lies on. Along a segment the line is linear; otherwise the
-   * candidates are the real roots of the conic restricted to the line, and a candidate x in
-   * the open x-range of cv is a meeting point iff the line vanishes at the point of cv there.
+   * (tangency included)? `conic()` is the curve cv lies on. Along a segment the line is
+   * linear; otherwise the candidates are the real roots of the conic restricted to the line,
+   * and a candidate x in the open x-range of cv is a meeting point iff the line vanishes at the
+   * point of cv there.
    */
   template <class LineFunction, class ConicFunction>
   bool line_meets_interior(const std::array<Interval_nt<>, 3>&, const LineFunction& line,
