@@ -509,6 +509,63 @@ TEST(ArcBounds, NegativeOnTheCurveMatchesExactCirclePoints) {
   EXPECT_GT(certain, 30);
 }
 
+// A long flat arc of the circle x^2 + (y + 10)^2 = 100 and a line below it across the arc's
+// box: g > 0 on the arc, though not on the box. Only a member of the pencil tells (no halving
+// at depth 0); a line that meets the arc in the box is certified for neither sign.
+TEST(ArcBounds, PencilCertifiesALineBesideALongArc) {
+  using AV::internal::Interval;
+  const AV::internal::Interval_conic f = {{1, 0, 1, 0, 20, 0}};
+  const AV::internal::Interval_box b{Interval(-1, 1), Interval(-0.0625, 0.015625)};
+  auto below = [](double c) { return AV::internal::Interval_conic{{0, 0, 0, 0, 1, c}}; };
+  const AV::internal::Upward_rounding upward;
+  EXPECT_LT(AV::internal::evaluate_upward(below(0.0546875), b).inf(), 0);
+  EXPECT_TRUE(AV::internal::pencil_certifies_upward(f, below(0.0546875), 1, b));
+  EXPECT_FALSE(AV::internal::may_be_negative_on(&f, below(0.0546875), b, 0, 1));
+  EXPECT_TRUE(AV::internal::may_be_negative_on(nullptr, below(0.0546875), b, 0, 1));
+  for (int s : {1, -1})
+    EXPECT_FALSE(AV::internal::pencil_certifies_upward(f, below(0.046875), s, b)) << s;
+}
+
+// Against exact points of circles: where the pencil certifies s g > 0, every rational point
+// of the circle in the box has s g > 0; and it certifies boxes that g alone does not.
+TEST(ArcBounds, PencilCertificatesMatchExactCirclePoints) {
+  using AV::internal::Interval;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int certified = 0, beyond_the_box = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    auto q = [](double v) { return std::round(v * 1024) / 1024; }; // squares exact in doubles
+    const double cx = q(U(rng) / 4), cy = q(U(rng) / 4), r = q(0.5 + U(rng) / 4);
+    const AV::internal::Interval_conic circle = {{1, 0, 1, -2 * cx, -2 * cy, cx * cx + cy * cy - r * r}};
+    const double gx = U(rng), gy = U(rng), gc = U(rng) / 2; // g = gx x + gy y + gc
+    const AV::internal::Interval_conic g = {{0, 0, 0, gx, gy, gc}};
+    const double x0 = U(rng), y0 = U(rng), w = (U(rng) + 1.5) / 4;
+    const AV::internal::Interval_box b{Interval(x0, x0 + w), Interval(y0, y0 + w)};
+    for (int s : {1, -1}) {
+      bool yes, box;
+      {
+        const AV::internal::Upward_rounding upward;
+        yes = AV::internal::pencil_certifies_upward(circle, g, s, b);
+        const Interval v = AV::internal::evaluate_upward(g, b);
+        box = s > 0 ? v.inf() > 0 : v.sup() < 0;
+      }
+      if (!yes) continue;
+      ++certified;
+      if (!box) ++beyond_the_box;
+      for (int k = -400; k <= 400; ++k) { // (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2), t = tan
+        for (int sign : {1, -1}) {
+          const FT t(k, 100), d = 1 + t * t;
+          const FT px = FT(cx) + sign * FT(r) * (1 - t * t) / d, py = FT(cy) + FT(r) * 2 * t / d;
+          if (px < FT(x0) || px > FT(x0 + w) || py < FT(y0) || py > FT(y0 + w)) continue;
+          ASSERT_GT(s * (FT(gx) * px + FT(gy) * py + FT(gc)), 0) << "trial " << trial;
+        }
+      }
+    }
+  }
+  EXPECT_GT(certified, 150);
+  EXPECT_GT(beyond_the_box, 60);
+}
+
 // conic_arc_box against exact points of ellipse arcs (x-monotone upper halves, rationally
 // parametrised): every point of the arc lies in the box, whose ends alone would miss the top
 // when the arc passes it. Run in every rounding mode, which must come back unchanged.

@@ -9,6 +9,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <limits>
 #include <utility>
@@ -72,6 +73,39 @@ inline Interval evaluate(const Interval_conic& f, const Interval_box& b) {
 }
 
 /*!
+ * Whether s g > 0 (s = 1 or -1) at every point of the curve f = 0 in the box b, shown by a
+ * member s g + l f of their pencil (equal to s g on the curve) that is positive on all of b.
+ * l is chosen, in doubles, to make it positive at the corners: where f and g are nearly
+ * affine, as across a long arc of a bisector, one test does what many halvings would.
+ * False says nothing. Only while an Upward_rounding is alive.
+ */
+inline bool pencil_certifies_upward(const Interval_conic& f, const Interval_conic& g, int s,
+                                    const Interval_box& b) {
+  auto at = [](const Interval_conic& c, double x, double y) { // (a guide: rounding is free)
+    auto m = [&c](int i) { return c[i].inf() / 2 + c[i].sup() / 2; };
+    return (m(0) * x + m(1) * y + m(3)) * x + (m(2) * y + m(4)) * y + m(5);
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  double lo = -inf, hi = inf; // s g + l f > 0 at a corner bounds l on one side
+  for (double x : {b.x.inf(), b.x.sup()})
+    for (double y : {b.y.inf(), b.y.sup()}) {
+      const double fv = at(f, x, y), gv = s * at(g, x, y);
+      if (fv > 0) lo = (std::max)(lo, -gv / fv);
+      else if (fv < 0) hi = (std::min)(hi, -gv / fv);
+      else if (!(gv > 0)) return false;
+    }
+  if (!(lo < hi)) return false;
+  const double l = lo == -inf ? (hi == inf ? 0 : hi - 1 - std::abs(hi))
+                   : hi == inf ? lo + 1 + std::abs(lo)
+                               : lo / 2 + hi / 2;
+  if (!std::isfinite(l)) return false;
+  Interval_conic h;
+  for (int i = 0; i < 6; ++i)
+    h[i] = safe(Fast_interval(s) * fast(g[i]) + Fast_interval(l) * fast(f[i]));
+  return evaluate_upward(h, b).inf() > 0;
+}
+
+/*!
  * Whether g may be negative (or, if `zero`, vanish) at a point of the curve f = 0 in the box
  * b (null f: at a point of b), false only when that is certain. A box of a long arc holds
  * much where the arc is not: b is halved across its longer side, depth first, keeping the
@@ -91,6 +125,8 @@ inline bool may_be_on(const Interval_conic* f, const Interval_conic& g, const In
     if (f) {
       const Interval v = evaluate_upward(*f, c);
       if (v.inf() > 0 || v.sup() < 0) continue;
+      if (pencil_certifies_upward(*f, g, 1, c) || (zero && pencil_certifies_upward(*f, g, -1, c)))
+        continue;
     }
     if (level == depth || --budget <= 0) return true;
     const bool across_x = c.x.sup() - c.x.inf() >= c.y.sup() - c.y.inf();
