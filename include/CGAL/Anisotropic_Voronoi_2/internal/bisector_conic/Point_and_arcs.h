@@ -31,25 +31,12 @@ public:
     : rep_(std::make_shared<const Rep>(
           Rep{Algebraic_x(x), Y_formula(y), to_ia(y), nullptr, nullptr})) {}
   /// The point (x, y(x)). A graph y = -y0/y1 at a rational x gives a rational point.
-  Point_2(const Algebraic_x& x, const Y_formula& y) {
-    if (x.rational && !y.is_constant() && y.branch() == 0) {
-      const Rational xq = x.rational_value();
-      const Rational yq = -evaluate(y.conic()->y0(), xq) / evaluate(y.conic()->y1(), xq);
-      rep_ = std::make_shared<const Rep>(Rep{x, Y_formula(yq), to_ia(yq), nullptr, nullptr});
-    } else {
-      rep_ = std::make_shared<const Rep>(Rep{x, y, y(x.interval), nullptr, nullptr});
-    }
-  }
+  Point_2(const Algebraic_x& x, const Y_formula& y) : rep_(make_rep(x, y, nullptr, nullptr)) {}
   /// The same, for a common point of the curves f and g (so that conics through all their
   /// common points are recognised: see vanishes()).
   Point_2(const Algebraic_x& x, const Y_formula& y, std::shared_ptr<const Conic_2> f,
           std::shared_ptr<const Conic_2> g)
-    : Point_2(x, y) {
-    std::shared_ptr<Rep> r = std::make_shared<Rep>(*rep_);
-    r->f = std::move(f);
-    r->g = std::move(g);
-    rep_ = std::move(r);
-  }
+    : rep_(make_rep(x, y, std::move(f), std::move(g))) {}
 
   const Algebraic_x& x() const { return rep_->x; }
   const Y_formula& y() const { return rep_->y; }
@@ -72,6 +59,17 @@ public:
   }
 
 private:
+  static std::shared_ptr<const Rep> make_rep(const Algebraic_x& x, const Y_formula& y,
+                                             std::shared_ptr<const Conic_2> f,
+                                             std::shared_ptr<const Conic_2> g) {
+    if (x.rational && !y.is_constant() && y.branch() == 0) {
+      const Rational xq = x.rational_value();
+      const Rational yq = -evaluate(y.conic()->y0(), xq) / evaluate(y.conic()->y1(), xq);
+      return std::make_shared<const Rep>(
+          Rep{x, Y_formula(yq), to_ia(yq), std::move(f), std::move(g)});
+    }
+    return std::make_shared<const Rep>(Rep{x, y, y(x.interval), std::move(f), std::move(g)});
+  }
   static const std::shared_ptr<const Rep>& origin() {
     static const std::shared_ptr<const Rep> o =
         std::make_shared<const Rep>(Rep{Algebraic_x(Rational(0)), Y_formula(Rational(0)), Interval(0), nullptr, nullptr});
