@@ -563,10 +563,13 @@ private:
     const Interval_conic& g = bisector(ps.index, this->owner(h->face())).intervals;
     // Certainly nearer at an end, as at the vertices that s takes: no need to look along the
     // edge (which would halve its box down to the full depth to say so).
-    for (Vertex_handle v : {h->source(), h->target()}) {
-      const auto p = this->backend().to_interval(v->point());
-      if (Anisotropic_Voronoi_2::internal::evaluate(g, Interval_box{p[0], p[1]}).sup() < 0)
-        return true;
+    const auto p = this->backend().to_interval(h->source()->point()),
+               q = this->backend().to_interval(h->target()->point());
+    {
+      using Anisotropic_Voronoi_2::internal::evaluate_upward;
+      const Anisotropic_Voronoi_2::internal::Upward_rounding upward; // (one switch for both)
+      for (const auto& end : {p, q})
+        if (evaluate_upward(g, Interval_box{end[0], end[1]}).sup() < 0) return true;
     }
     const Bisector* e = edge_bisector(h);
     // (deep: a face searched in vain costs an overlay, much more than boxes of intervals)
