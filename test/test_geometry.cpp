@@ -480,32 +480,52 @@ TEST(ArcBounds, NegativeOnTheCurveInsideABox) {
   EXPECT_TRUE(AV::internal::may_be_negative_on(&circle, line(1.41), b)); // (0.8, 0.6): 1.4
 }
 
-// Against exact points of circles: where the test says "not negative", no rational point
-// of the circle in the box has g < 0; and some answers are "not negative".
-TEST(ArcBounds, NegativeOnTheCurveMatchesExactCirclePoints) {
-  using AV::internal::Interval;
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> U(-1, 1);
-  int certain = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    auto q = [](double v) { return std::round(v * 1024) / 1024; }; // squares exact in doubles
-    const double cx = q(U(rng) / 4), cy = q(U(rng) / 4), r = q(0.5 + U(rng) / 4);
-    const AV::internal::Interval_conic circle = {{1, 0, 1, -2 * cx, -2 * cy, cx * cx + cy * cy - r * r}};
-    const double gx = U(rng), gy = U(rng), gc = U(rng) / 2; // g = gx x + gy y + gc
-    const AV::internal::Interval_conic g = {{0, 0, 0, gx, gy, gc}};
-    const double x0 = U(rng), y0 = U(rng), w = (U(rng) + 1.5) / 4;
-    const AV::internal::Interval_box b{Interval(x0, x0 + w), Interval(y0, y0 + w)};
-    if (AV::internal::may_be_negative_on(&circle, g, b)) continue;
-    ++certain;
-    for (int k = -400; k <= 400; ++k) { // (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2), t = tan
+// A random circle (its squares exact in doubles), line g = gx x + gy y + gc and box, and the
+// values of g at rational points of the circle in the box, for the tests of the filters.
+struct Circle_line_box {
+  double cx, cy, r, gx, gy, gc, x0, y0, w;
+  AV::internal::Interval_conic circle, g;
+  AV::internal::Interval_box b;
+  explicit Circle_line_box(std::mt19937& rng) {
+    using AV::internal::Interval;
+    std::uniform_real_distribution<double> U(-1, 1);
+    auto q = [](double v) { return std::round(v * 1024) / 1024; };
+    cx = q(U(rng) / 4), cy = q(U(rng) / 4), r = q(0.5 + U(rng) / 4);
+    gx = U(rng), gy = U(rng), gc = U(rng) / 2;
+    x0 = U(rng), y0 = U(rng), w = (U(rng) + 1.5) / 4;
+    circle = {{1, 0, 1, -2 * cx, -2 * cy, cx * cx + cy * cy - r * r}};
+    g = {{0, 0, 0, gx, gy, gc}};
+    b = {Interval(x0, x0 + w), Interval(y0, y0 + w)};
+  }
+  // f(g(p)) at p = (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2) for t = k / 100, |k| <= 400 (and
+  // the mirror image), in the box; stops at the first false.
+  template <class F> void for_each_value_on_the_arc(F f) const {
+    for (int k = -400; k <= 400; ++k)
       for (int sign : {1, -1}) {
         const FT t(k, 100), d = 1 + t * t;
         const FT px = FT(cx) + sign * FT(r) * (1 - t * t) / d, py = FT(cy) + FT(r) * 2 * t / d;
         if (px < FT(x0) || px > FT(x0 + w) || py < FT(y0) || py > FT(y0 + w)) continue;
-        ASSERT_GE(FT(gx) * px + FT(gy) * py + FT(gc), 0) << "trial " << trial;
+        if (!f(FT(gx) * px + FT(gy) * py + FT(gc))) return;
       }
-    }
   }
+};
+
+// Against exact points of circles: where the test says "not negative", no rational point
+// of the circle in the box has g < 0; and some answers are "not negative".
+TEST(ArcBounds, NegativeOnTheCurveMatchesExactCirclePoints) {
+  std::mt19937 rng(5);
+  int certain = 0, wrong = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Circle_line_box c(rng);
+    if (AV::internal::may_be_negative_on(&c.circle, c.g, c.b)) continue;
+    ++certain;
+    c.for_each_value_on_the_arc([&](const FT& v) {
+      if (v >= 0) return true;
+      ++wrong;
+      return false;
+    });
+  }
+  EXPECT_EQ(wrong, 0);
   EXPECT_GT(certain, 30);
 }
 
@@ -531,37 +551,28 @@ TEST(ArcBounds, PencilCertifiesALineBesideALongArc) {
 TEST(ArcBounds, PencilCertificatesMatchExactCirclePoints) {
   using AV::internal::Interval;
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(-1, 1);
-  int certified = 0, beyond_the_box = 0;
+  int certified = 0, beyond_the_box = 0, wrong = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    auto q = [](double v) { return std::round(v * 1024) / 1024; }; // squares exact in doubles
-    const double cx = q(U(rng) / 4), cy = q(U(rng) / 4), r = q(0.5 + U(rng) / 4);
-    const AV::internal::Interval_conic circle = {{1, 0, 1, -2 * cx, -2 * cy, cx * cx + cy * cy - r * r}};
-    const double gx = U(rng), gy = U(rng), gc = U(rng) / 2; // g = gx x + gy y + gc
-    const AV::internal::Interval_conic g = {{0, 0, 0, gx, gy, gc}};
-    const double x0 = U(rng), y0 = U(rng), w = (U(rng) + 1.5) / 4;
-    const AV::internal::Interval_box b{Interval(x0, x0 + w), Interval(y0, y0 + w)};
+    const Circle_line_box c(rng);
     for (int s : {1, -1}) {
       bool yes, box;
       {
         const AV::internal::Upward_rounding upward;
-        yes = AV::internal::pencil_certifies_upward(circle, g, s, b);
-        const Interval v = AV::internal::evaluate_upward(g, b);
+        yes = AV::internal::pencil_certifies_upward(c.circle, c.g, s, c.b);
+        const Interval v = AV::internal::evaluate_upward(c.g, c.b);
         box = s > 0 ? v.inf() > 0 : v.sup() < 0;
       }
       if (!yes) continue;
       ++certified;
       if (!box) ++beyond_the_box;
-      for (int k = -400; k <= 400; ++k) { // (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2), t = tan
-        for (int sign : {1, -1}) {
-          const FT t(k, 100), d = 1 + t * t;
-          const FT px = FT(cx) + sign * FT(r) * (1 - t * t) / d, py = FT(cy) + FT(r) * 2 * t / d;
-          if (px < FT(x0) || px > FT(x0 + w) || py < FT(y0) || py > FT(y0 + w)) continue;
-          ASSERT_GT(s * (FT(gx) * px + FT(gy) * py + FT(gc)), 0) << "trial " << trial;
-        }
-      }
+      c.for_each_value_on_the_arc([&](const FT& v) {
+        if (s * v > 0) return true;
+        ++wrong;
+        return false;
+      });
     }
   }
+  EXPECT_EQ(wrong, 0);
   EXPECT_GT(certified, 150);
   EXPECT_GT(beyond_the_box, 60);
 }
