@@ -497,8 +497,8 @@ struct Circle_line_box {
     g = {{0, 0, 0, gx, gy, gc}};
     b = {Interval(x0, x0 + w), Interval(y0, y0 + w)};
   }
-  // f(g(p)) at p = (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2) for t = k / 100, |k| <= 400 (and
-  // the mirror image), in the box; stops at the first false.
+  // Calls f with the exact value of g at each point p = (cx, cy) + r ((1 - t^2), 2t) / (1 + t^2)
+  // (t = k / 100, |k| <= 400, and its mirror image in x) in the box, until f returns false.
   template <class F> void for_each_value_on_the_arc(F f) const {
     for (int k = -400; k <= 400; ++k)
       for (int sign : {1, -1}) {
