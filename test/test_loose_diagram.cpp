@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 namespace {
 
@@ -223,6 +224,30 @@ TEST(Loose, SpatialOrderSeldomWalks) {
   EXPECT_LE(d.statistics().walks, s.size() / 4);
   expect_loose_definition(d);
   expect_agrees_with_true_diagram(d, 11);
+}
+
+// The bisectors kept for the edges' boxes are those of pairs that edges still separate, and
+// the newest: not those of every pair an insertion worked with, most of which later sites
+// cut apart (the overlays alone made more than the bound).
+TEST(Loose, KeepsTheBisectorsOfNeighboursOnly) {
+  std::vector<Site> s = AV::jittered_grid_sites<K>(400, 13);
+  AV::reorder_sites(s, true, 13);
+  Loose d(unit);
+  std::size_t bound = 0;
+  for (const Site& v : s) {
+    d.insert(v);
+    std::set<std::pair<std::size_t, std::size_t>> pairs;
+    for (auto e : d.voronoi_arcs()) {
+      const std::vector<std::size_t> o = d.owners(e);
+      if (o.size() == 2) pairs.insert({o[0], o[1]});
+    }
+    bound = pairs.size() + pairs.size() / 2 + 64 + 16; // (16: one insertion's new ones)
+    EXPECT_LE(d.statistics().cached_bisectors, bound) << "after site " << d.sites().size();
+  }
+  const std::size_t overlaid = d.statistics().local_overlays + d.statistics().zone_overlays;
+  EXPECT_GT(overlaid, bound) << "the bound would not tell";
+  EXPECT_GT(d.statistics().cached_bisectors, 0u);
+  expect_loose_definition(d);
 }
 
 // locate_near() answers as locate() and locate_face() from wherever it starts. Started at the

@@ -71,6 +71,7 @@ public:
     std::size_t zone_overlays = 0;  ///< bisectors inserted by a zone traversal
     std::size_t pencil_edges = 0;   ///< edges whose cuts came from an earlier owner's overlay
     std::size_t faces_merged = 0;   ///< faces given to new sites
+    std::size_t cached_bisectors = 0; ///< bisectors of pairs of sites kept now (not summed)
     std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
     std::size_t near_walks = 0; ///< locate_near() calls not answered near the faces it started at
     double search_seconds = 0, overlay_seconds = 0, merge_seconds = 0; ///< time in the 3 steps
@@ -203,6 +204,7 @@ private:
     std::size_t a, u;
     Interval_conic intervals;
     mutable boost::optional<Integer_coefficients> exact_;
+    bool separates = false; // (for forget_dead_bisectors(): an edge lies on it)
   };
 
   // One halfedge of h's edge, the same for both: an edge's key in the maps and sets below.
@@ -457,8 +459,9 @@ private:
     this->sites_.push_back(s);
     squared_distances_.push_back(new_squared_distance_);
     taken_.emplace(s.point, n);
-    bisectors_.insert(new_bisectors_.begin(), new_bisectors_.end()); // now of a site
-    new_bisectors_.clear();
+    bisectors_.merge(new_bisectors_); // now of a site (new keys: every node moves)
+    forget_dead_bisectors();
+    stats_.cached_bisectors = bisectors_.size();
     this->invalidate();
     ++stats_.insertions;
     return n;
@@ -505,6 +508,24 @@ private:
     return cache.emplace(key, std::move(b)).first->second;
   }
 
+  // Drops the bisectors of the pairs of sites that no edge separates any more. An insertion
+  // only removes or splits such edges (its new ones lie on bisectors of the new site), so
+  // these are not asked for again: most of the pairs an insertion works with are cut apart
+  // by later sites. Once the cache has grown by half since the last sweep: a constant time
+  // per insertion, and memory for little more than the diagram's pairs.
+  void forget_dead_bisectors() {
+    if (bisectors_.size() < live_bisectors_ + live_bisectors_ / 2 + 64) return;
+    for (auto e = this->arr_->edges_begin(); e != this->arr_->edges_end(); ++e)
+      if (const auto o = edge_owners(e)) {
+        const auto it = bisectors_.find(*o);
+        if (it != bisectors_.end()) it->second.separates = true;
+      }
+    for (auto it = bisectors_.begin(); it != bisectors_.end();)
+      if (it->second.separates) (it++)->second.separates = false;
+      else it = bisectors_.erase(it);
+    live_bisectors_ = bisectors_.size();
+  }
+
   const Integer_coefficients& exact(const Bisector& b) const {
     if (!b.exact_)
       b.exact_ = Anisotropic_Voronoi_2::internal::primitive_difference(
@@ -517,16 +538,22 @@ private:
     return i == this->sites_.size() ? new_squared_distance_ : squared_distances_[i];
   }
 
-  // The bisector that the edge of h lies on, if it separates two owners; null for the box
-  // sides (segments) and for an edge with one owner on both sides (not left by insert()).
-  // Only its curve counts here, not its sign: the later owner comes first.
-  const Bisector* edge_bisector(Halfedge_handle h) const {
+  // The owners that the edge of h separates, the later first (the key of their bisector);
+  // none for the box sides (segments) and for an edge with one owner on both sides (not
+  // left by insert()).
+  boost::optional<std::pair<std::size_t, std::size_t>> edge_owners(Halfedge_handle h) const {
     const Face_handle f = h->face(), g = h->twin()->face();
     if (!this->has_owner(f) || !this->has_owner(g) || this->owner(f) == this->owner(g))
-      return nullptr;
-    const std::size_t a = (std::max)(this->owner(f), this->owner(g)),
-                      u = (std::min)(this->owner(f), this->owner(g));
-    return &bisector(a, u);
+      return boost::none;
+    return std::make_pair((std::max)(this->owner(f), this->owner(g)),
+                          (std::min)(this->owner(f), this->owner(g)));
+  }
+
+  // The bisector that the edge of h lies on, if it separates two owners, else null. Only its
+  // curve counts here, not its sign.
+  const Bisector* edge_bisector(Halfedge_handle h) const {
+    const auto o = edge_owners(h);
+    return o ? &bisector(o->first, o->second) : nullptr;
   }
 
   // A certified box around the edge of h, given its bisector e (edge_bisector(h)).
@@ -1087,6 +1114,7 @@ private:
                              boost::hash<std::pair<std::size_t, std::size_t>>>
       Bisector_cache;
   mutable Bisector_cache bisectors_, new_bisectors_;
+  std::size_t live_bisectors_ = 0; // in bisectors_ after the last forget_dead_bisectors()
   Split_observer observer_;
   Overlay overlay_ = Overlay::local;
   mutable Statistics stats_; // locate_near() counts too
