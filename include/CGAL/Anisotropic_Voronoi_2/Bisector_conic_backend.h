@@ -195,7 +195,7 @@ private:
     while (!todo.empty()) {
       const std::pair<double, double> x = todo.back();
       todo.pop_back();
-      const I X(x.first, x.second), v = a * X + b * internal::fast(cv.y()(internal::safe(X))) + c;
+      const I X(x.first, x.second), v = a * X + b * cv.y().upward_at(X) + c;
       if (v.inf() > 0 || v.sup() < 0) continue;
       const double m = x.first / 2 + x.second / 2; // (the halves cover the piece exactly)
       if (--budget <= 0 || !(x.first < m && m < x.second)) return false;

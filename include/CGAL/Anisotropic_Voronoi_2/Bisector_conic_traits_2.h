@@ -298,7 +298,7 @@ private:
     Interval y(std::min(c.left().y_interval().inf(), c.right().y_interval().inf()),
                std::max(c.left().y_interval().sup(), c.right().y_interval().sup()));
     if (!c.is_vertical()) {
-      const Interval b = c.y()(x);
+      const Interval b = internal::safe(c.y().upward_at(internal::fast(x)));
       y = Interval(std::min(y.inf(), b.inf()), std::max(y.sup(), b.sup()));
     }
     return {{x, y}};
@@ -316,7 +316,7 @@ private:
       const int n = y.branch() == 0 ? 1 : 2;
       for (int i = 0; i < n; ++i) {
         const int s = n == 1 ? 0 : 1 - 2 * i;
-        const Interval v = Y_formula(y.conic(), s)(x.interval);
+        const Interval v = internal::safe(Y_formula(y.conic(), s).upward_at(internal::fast(x.interval)));
         if (!(v.inf() > -HUGE_VAL && v.sup() < HUGE_VAL)) return 0;
         r[i] = {s, v};
       }

@@ -374,7 +374,12 @@ private:
 
   typedef internal::Wedge_2<K> Wedge;
 
-  Wedge wedge(std::size_t i, std::size_t j) const { return Wedge(sites_[i], sites_[j]); }
+  // (the sites' intervals are kept: a report makes a wedge for every arc and vertex)
+  Wedge wedge(std::size_t i, std::size_t j) const {
+    while (site_intervals_.size() < sites_.size()) // (sites are only ever appended)
+      site_intervals_.push_back(Wedge::site_intervals(sites_[site_intervals_.size()]));
+    return Wedge(sites_[i], sites_[j], site_intervals_[i], site_intervals_[j]);
+  }
 
   static std::vector<std::size_t> sorted_unique(std::vector<std::size_t> r) {
     std::sort(r.begin(), r.end());
@@ -391,6 +396,7 @@ private:
   mutable boost::optional<std::set<Face_const_handle>> home_;
   mutable boost::optional<std::vector<Vertex_const_handle>> voronoi_vertices_;
   mutable boost::optional<Wedge_report> wedge_report_;
+  mutable std::vector<typename Wedge::Site_intervals> site_intervals_; // by site
 };
 
 } // namespace Anisotropic_Voronoi_2

@@ -28,11 +28,22 @@ public:
   typedef typename Geom_traits::Site_2 Site_2;
   typedef std::array<Interval_nt<>, 3> Form_intervals;
 
+  /// Enclosures of a site's x, y, m11, m12 and m22.
+  typedef std::array<Interval_nt<>, 5> Site_intervals;
+  static Site_intervals site_intervals(const Site_2& s) {
+    auto I = [](const FT& x) { return Interval_nt<>(internal::to_interval(x)); };
+    return {{I(s.point.x()), I(s.point.y()), I(s.metric.m11()), I(s.metric.m12()),
+             I(s.metric.m22())}};
+  }
+
   /// wedge(v, w): form 0 is (q - v)^T M_v (w - v), form 1 is (q - w)^T M_w (v - w). The
   /// wedge refers to the sites: they must outlive it.
-  Wedge_2(const Site_2& v, const Site_2& w) : v_(v), w_(w) {
+  Wedge_2(const Site_2& v, const Site_2& w) : Wedge_2(v, w, site_intervals(v), site_intervals(w)) {}
+  /// The same, given the site_intervals() of v and w (a diagram keeps those of its sites).
+  Wedge_2(const Site_2& v, const Site_2& w, const Site_intervals& iv, const Site_intervals& iw)
+    : v_(v), w_(w) {
     const Upward_rounding upward; // for all the enclosures
-    approx_ = {{enclose(v, w), enclose(w, v)}};
+    approx_ = {{enclose(iv, iw), enclose(iw, iv)}};
   }
 
   /// Enclosures of the coefficients (a, b, c) of form k, a x + b y + c; of a positive multiple
@@ -66,14 +77,10 @@ public:
 private:
   // (q - v)^T M_v (w - v) = a x + b y + c with (a, b) = M_v (w - v), c = -(a, b) . v; while
   // an Upward_rounding is alive.
-  static Form_intervals enclose(const Site_2& v, const Site_2& w) {
-    auto I = [](const FT& x) {
-      const std::pair<double, double> i = internal::to_interval(x);
-      return Fast_interval(i.first, i.second);
-    };
-    const Fast_interval vx = I(v.point.x()), vy = I(v.point.y()), dx = I(w.point.x()) - vx,
-                        dy = I(w.point.y()) - vy, m12 = I(v.metric.m12()),
-                        a = I(v.metric.m11()) * dx + m12 * dy, b = m12 * dx + I(v.metric.m22()) * dy;
+  static Form_intervals enclose(const Site_intervals& v, const Site_intervals& w) {
+    const Fast_interval vx = fast(v[0]), vy = fast(v[1]), dx = fast(w[0]) - vx,
+                        dy = fast(w[1]) - vy, m12 = fast(v[3]), a = fast(v[2]) * dx + m12 * dy,
+                        b = m12 * dx + fast(v[4]) * dy;
     return {{safe(a), safe(b), safe(-(a * vx + b * vy))}};
   }
 

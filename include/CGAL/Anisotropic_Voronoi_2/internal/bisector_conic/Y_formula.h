@@ -42,11 +42,15 @@ public:
   Interval operator()(const Interval& x) const {
     if (!conic_) return interval_;
     const Upward_rounding upward;
-    const Fast_interval fx = fast(x);
-    if (branch_ == 0) return safe(-conic_->y0(fx) / conic_->y1(fx));
-    const Fast_interval d = conic_->disc(fx);
+    return safe(upward_at(fast(x)));
+  }
+  /// The same, while an Upward_rounding is alive (in a loop of enclosures).
+  Fast_interval upward_at(const Fast_interval& x) const {
+    if (!conic_) return fast(interval_);
+    if (branch_ == 0) return -conic_->y0(x) / conic_->y1(x);
+    const Fast_interval d = conic_->disc(x);
     const Fast_interval r = d.sup() <= 0 ? Fast_interval(0) : sqrt_upward(d); // clamps at 0 below
-    return safe((-conic_->y1(fx) + branch_ * r) / (2 * fast(conic_->interval(2))));
+    return (-conic_->y1(x) + branch_ * r) / (2 * fast(conic_->interval(2)));
   }
 
   /// y = (u + s sqrt(w)) / v.
