@@ -9,16 +9,17 @@
 #include <CGAL/Gmpq.h>
 #include <CGAL/Gmpz.h>
 
+#include <boost/functional/hash.hpp>
 #include <boost/optional.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <istream>
-#include <map>
-#include <sstream>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -78,13 +79,43 @@ inline boost::optional<Gmpq> parse_decimal(const std::string& s) {
 
 namespace internal {
 
-// Splits a line into whitespace-separated fields, dropping everything from '#' on.
+// Splits a line into whitespace-separated fields, dropping everything from '#' on, into r
+// (whose strings are reused: a file has thousands of lines).
+inline void fields(const std::string& line, std::vector<std::string>& r) {
+  auto space = [](char c) { // (isspace() of the C locale, without a call per character)
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+  };
+  const std::size_t end = (std::min)(line.find('#'), line.size());
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < end;) {
+    while (i < end && space(line[i])) ++i;
+    const std::size_t first = i;
+    while (i < end && !space(line[i])) ++i;
+    if (i == first) break;
+    if (n < r.size()) r[n].assign(line, first, i - first);
+    else r.emplace_back(line, first, i - first);
+    ++n;
+  }
+  r.resize(n);
+}
 inline std::vector<std::string> fields(const std::string& line) {
-  std::istringstream is(line.substr(0, line.find('#')));
   std::vector<std::string> r;
-  for (std::string f; is >> f;) r.push_back(f);
+  fields(line, r);
   return r;
 }
+
+// A hash of an exact point (canonical rationals: equal points, equal limbs).
+struct Point_hash {
+  std::size_t operator()(const std::pair<Gmpq, Gmpq>& p) const {
+    std::size_t h = 0;
+    for (const Gmpq* q : {&p.first, &p.second})
+      for (mpz_srcptr z : {mpq_numref(q->mpq()), mpq_denref(q->mpq())}) {
+        boost::hash_combine(h, mpz_sgn(z));
+        boost::hash_range(h, mpz_limbs_read(z), mpz_limbs_read(z) + mpz_size(z));
+      }
+    return h;
+  }
+};
 
 inline Gmpq number(const std::string& field, const std::string& file, std::size_t line) {
   const boost::optional<Gmpq> q = parse_decimal(field);
@@ -97,8 +128,9 @@ template <class F>
 void for_each_record(std::istream& in, const std::string& file, std::size_t n,
                      const char* layout, F f) {
   std::string text;
+  std::vector<std::string> v;
   for (std::size_t line = 1; std::getline(in, text); ++line) {
-    const std::vector<std::string> v = fields(text);
+    fields(text, v);
     if (v.empty()) continue;
     if (v.size() != n)
       throw Parse_error(file, line, "expected " + std::to_string(n) + " fields (" + layout +
@@ -128,7 +160,7 @@ std::vector<Anisotropic_site_2<K>> read_sites(std::istream& in, const std::strin
                                               std::vector<std::size_t>* lines = nullptr) {
   typedef typename K::FT FT;
   std::vector<Anisotropic_site_2<K>> sites;
-  std::map<std::pair<Gmpq, Gmpq>, std::size_t> seen; // point -> line, for duplicates
+  std::unordered_map<std::pair<Gmpq, Gmpq>, std::size_t, internal::Point_hash> seen; // -> line
   internal::for_each_record(in, file, 5, "x y m11 m12 m22",
                             [&](const std::vector<std::string>& v, std::size_t line) {
     Gmpq q[5];
