@@ -226,14 +226,15 @@ TEST(Loose, SpatialOrderSeldomWalks) {
   expect_agrees_with_true_diagram(d, 11);
 }
 
-// The bisectors kept for the edges' boxes are those of pairs that edges still separate, and
-// the newest: not those of every pair an insertion worked with, most of which later sites
-// cut apart (the overlays alone made more than the bound).
+// The bisectors kept for the edges' boxes are those of the pairs that edges still separate,
+// and the newest: not those of every pair an insertion worked with, most of which later
+// sites cut apart. Right after a sweep they are exactly the separated pairs (a sweep that
+// kept a dead pair or dropped a live one would differ).
 TEST(Loose, KeepsTheBisectorsOfNeighboursOnly) {
   std::vector<Site> s = AV::jittered_grid_sites<K>(400, 13);
   AV::reorder_sites(s, true, 13);
   Loose d(unit);
-  std::size_t bound = 0;
+  std::size_t sweeps = 0;
   for (const Site& v : s) {
     d.insert(v);
     std::set<std::pair<std::size_t, std::size_t>> pairs;
@@ -241,12 +242,14 @@ TEST(Loose, KeepsTheBisectorsOfNeighboursOnly) {
       const std::vector<std::size_t> o = d.owners(e);
       if (o.size() == 2) pairs.insert({o[0], o[1]});
     }
-    bound = pairs.size() + pairs.size() / 2 + 64 + 16; // (16: one insertion's new ones)
-    EXPECT_LE(d.statistics().cached_bisectors, bound) << "after site " << d.sites().size();
+    const Loose::Statistics& st = d.statistics();
+    if (st.bisector_sweeps > sweeps) {
+      EXPECT_EQ(st.cached_bisectors, pairs.size()) << "after site " << d.sites().size();
+    }
+    EXPECT_LE(st.cached_bisectors, 2 * pairs.size() + 64 + 16); // (16: one insertion's new)
+    sweeps = st.bisector_sweeps;
   }
-  const std::size_t overlaid = d.statistics().local_overlays + d.statistics().zone_overlays;
-  EXPECT_GT(overlaid, bound) << "the bound would not tell";
-  EXPECT_GT(d.statistics().cached_bisectors, 0u);
+  EXPECT_GE(sweeps, 3u);
   expect_loose_definition(d);
 }
 
