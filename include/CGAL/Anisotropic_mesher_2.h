@@ -262,7 +262,8 @@ public:
     // (in one order for one mesh: the diagram's vertex order is not, as in scan())
     std::sort(m.triangles.begin(), m.triangles.end());
     if (!X_.regions.empty())
-      for (const Triangle& t : m.triangles) m.triangle_attributes.push_back(domain_.attribute(centroid(t)));
+      for (const Triangle& t : m.triangles)
+        m.triangle_attributes.push_back(domain_.attribute(centroid(t)));
     for (const Subsegment& s : subs_)
       if (s.alive) {
         m.segments.push_back({{s.a, s.b}});

@@ -71,7 +71,7 @@ public:
     std::size_t zone_overlays = 0;  ///< bisectors inserted by a zone traversal
     std::size_t pencil_edges = 0;   ///< edges whose cuts came from an earlier owner's overlay
     std::size_t faces_merged = 0;   ///< faces given to new sites
-    std::size_t bisector_sweeps = 0;  ///< forget_dead_bisectors() sweeps
+    std::size_t bisector_sweeps = 0;  ///< sweeps of the kept bisectors of dead pairs
     std::size_t cached_bisectors = 0; ///< bisectors of pairs of sites kept now (not summed)
     std::size_t walks = 0; ///< point locations not answered near the faces an insertion works in
     std::size_t near_walks = 0; ///< locate_near() calls not answered near the faces it started at
@@ -522,9 +522,14 @@ private:
         const auto it = bisectors_.find(*o);
         if (it != bisectors_.end()) it->second.separates = true;
       }
-    for (auto it = bisectors_.begin(); it != bisectors_.end();)
-      if (it->second.separates) (it++)->second.separates = false;
-      else it = bisectors_.erase(it);
+    for (auto it = bisectors_.begin(); it != bisectors_.end();) {
+      if (!it->second.separates) {
+        it = bisectors_.erase(it);
+        continue;
+      }
+      it->second.separates = false; // (for the next sweep)
+      ++it;
+    }
     live_bisectors_ = bisectors_.size();
   }
 

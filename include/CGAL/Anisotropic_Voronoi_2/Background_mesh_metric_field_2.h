@@ -215,7 +215,7 @@ public:
   bool next(std::vector<std::string>& v) {
     for (std::string text; std::getline(in_, text);) {
       ++line_;
-      v = IO::internal::fields(text);
+      IO::internal::fields(text, v);
       if (!v.empty()) return true;
     }
     if (in_.bad()) throw Error(file_ + ": read error");

@@ -316,7 +316,8 @@ private:
       const int n = y.branch() == 0 ? 1 : 2;
       for (int i = 0; i < n; ++i) {
         const int s = n == 1 ? 0 : 1 - 2 * i;
-        const Interval v = internal::safe(Y_formula(y.conic(), s).upward_at(internal::fast(x.interval)));
+        const Interval v =
+            internal::safe(Y_formula(y.conic(), s).upward_at(internal::fast(x.interval)));
         if (!(v.inf() > -HUGE_VAL && v.sup() < HUGE_VAL)) return 0;
         r[i] = {s, v};
       }

@@ -59,7 +59,7 @@ public:
   bool advance() {
     for (std::string text; std::getline(in_, text);) {
       ++line_;
-      fields_ = fields(text);
+      fields(text, fields_);
       if (!fields_.empty()) return true;
     }
     if (in_.bad()) throw Error(file_ + ": read error");

@@ -98,11 +98,6 @@ inline void fields(const std::string& line, std::vector<std::string>& r) {
   }
   r.resize(n);
 }
-inline std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> r;
-  fields(line, r);
-  return r;
-}
 
 // A hash of an exact point (canonical rationals: equal points, equal limbs).
 struct Point_hash {
