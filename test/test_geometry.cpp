@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -160,6 +161,15 @@ TEST(IntegerConic, DifferencesAgreeWithRationalOnes) {
     // Both primitive with the signs of u - v: the same integers.
     EXPECT_EQ(z, AV::internal::primitive_integer_coefficients(diff));
     EXPECT_EQ(CGAL::Gmpz(AV::internal::content(z)), 1);
+    // Asked for its sign, the same integers times that sign, the first non-zero one positive.
+    CGAL::Sign sign = CGAL::ZERO;
+    const AV::internal::Integer_conic_coefficients w = AV::internal::primitive_difference(
+        AV::internal::scaled_integer_conic(u), AV::internal::scaled_integer_conic(v), &sign);
+    ASSERT_NE(sign, CGAL::ZERO);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(w[k], z[k] * int(sign));
+    const auto first = std::find_if(w.begin(), w.end(), [](const CGAL::Gmpz& c) { return c != 0; });
+    ASSERT_NE(first, w.end());
+    EXPECT_GT(*first, 0);
     for (int j = 0; j < 5; ++j) { // and the same signs at points
       const FT x = random_rational(rng), y = random_rational(rng);
       const FT f = diff[0] * x * x + diff[1] * x * y + diff[2] * y * y + diff[3] * x +

@@ -464,6 +464,27 @@ TEST(Loose, LocalOverlayEqualsZoneOverlay) {
   }
 }
 
+// With the filters off, every sign of a new site's bisector at a vertex is taken exactly
+// (the filters leave it to the exact path only at vertices on or very near the bisector),
+// and so are the traits' predicates: the same diagram after every insertion.
+TEST(Loose, ExactSignsEqualFilteredOnes) {
+  std::vector<std::vector<Site>> inputs = {AV::random_sites<K>(12, 1, 30),
+                                           AV::jittered_grid_sites<K>(36, 5)};
+  AV::reorder_sites(inputs[1], true, 5);
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    SCOPED_TRACE("input " + std::to_string(k));
+    Loose a(unit), b(unit);
+    for (const Site& v : inputs[k]) {
+      a.insert(v);
+      AV::Bisector_conic_filter::set_exact_only(true);
+      b.insert(v);
+      AV::Bisector_conic_filter::set_exact_only(false);
+      ASSERT_EQ(signature(a), signature(b)) << "after site " << a.sites().size() - 1;
+    }
+    expect_loose_definition(b);
+  }
+}
+
 // The bisector of a site with a much finer metric than its neighbour's is a small circle
 // around it, inside the neighbour's face: it meets no edge, and the zone inserts it.
 TEST(Loose, ClosedBisectorInsideAFaceGoesToTheZone) {

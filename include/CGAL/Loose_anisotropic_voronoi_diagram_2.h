@@ -5,6 +5,7 @@
 
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Local_point_location.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Arr_observer.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
@@ -200,11 +201,13 @@ private:
   };
   // d_a^2 - d_u^2: in intervals (the difference of theirs, so that a bisector the filters
   // decide needs no exact numbers), and on first use exactly, as primitive integers (a
-  // positive multiple: the same curve and signs, and no rational arithmetic).
+  // multiple of sign exact_sign_, whose first non-zero coefficient is positive: the same
+  // curve, the integers that its Conic_2 shares, and no rational arithmetic).
   struct Bisector {
     std::size_t a, u;
     Interval_conic intervals;
     mutable boost::optional<Integer_coefficients> exact_;
+    mutable Sign exact_sign_ = ZERO;
     bool separates = false; // (for forget_dead_bisectors(): an edge lies on it)
   };
 
@@ -533,11 +536,16 @@ private:
     live_bisectors_ = bisectors_.size();
   }
 
+  // The curve of b exactly (its signs up to exact_sign()).
   const Integer_coefficients& exact(const Bisector& b) const {
     if (!b.exact_)
       b.exact_ = Anisotropic_Voronoi_2::internal::primitive_difference(
-          squared_distance_of(b.a).exact, squared_distance_of(b.u).exact);
+          squared_distance_of(b.a).exact, squared_distance_of(b.u).exact, &b.exact_sign_);
     return *b.exact_;
+  }
+  Sign exact_sign(const Bisector& b) const {
+    exact(b);
+    return b.exact_sign_;
   }
 
   // Of site i, or of the site being inserted (i = number of sites).
@@ -643,7 +651,8 @@ private:
   }
 
   // Sign of d_s - d_u at a vertex, u being the owner of a face around it: from the vertex's
-  // interval box when that decides, else exactly (unless `filter_only`, then ZERO).
+  // interval box when that decides, else exactly (unless `filter_only`, then ZERO). The
+  // exact path alone when Bisector_conic_filter says so (tests check it against the filter).
   Sign vertex_sign(const Paraboloid& ps, Vertex_handle v, std::size_t u, Sign_cache& cache,
                    bool filter_only = false) const {
     const auto key = std::make_pair(static_cast<const void*>(&*v), u);
@@ -652,11 +661,12 @@ private:
     const Bisector& f = bisector(ps.index, u);
     const auto p = this->backend().to_interval(v->point());
     const Interval r = Anisotropic_Voronoi_2::internal::evaluate(f.intervals, Interval_box{p[0], p[1]});
+    const bool filtered = !Anisotropic_Voronoi_2::Bisector_conic_filter::exact_only();
     Sign sg = ZERO;
-    if (r.inf() > 0) sg = POSITIVE;
-    else if (r.sup() < 0) sg = NEGATIVE;
+    if (filtered && r.inf() > 0) sg = POSITIVE;
+    else if (filtered && r.sup() < 0) sg = NEGATIVE;
     else if (filter_only) return ZERO;
-    else sg = this->backend().sign_of_integer_conic_at(exact(f), v->point());
+    else sg = exact_sign(f) * this->backend().sign_of_integer_conic_at(exact(f), v->point());
     cache.emplace(key, sg);
     return sg;
   }

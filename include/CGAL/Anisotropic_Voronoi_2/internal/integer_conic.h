@@ -193,9 +193,12 @@ inline Integer_conic_coefficients primitive_integer_coefficients(const std::arra
 }
 
 /// The primitive integer coefficients of u - v, a positive multiple of it:
-/// (u.p v.d - v.p u.d) / gcd(u.d, v.d), made primitive.
+/// (u.p v.d - v.p u.d) / gcd(u.d, v.d), made primitive. With `sign`, the multiple's sign is
+/// the one that makes the first non-zero coefficient positive, and *sign tells which it is:
+/// the form that Conic_2 keeps, which then shares the integers instead of negating them.
 inline Integer_conic_coefficients primitive_difference(const Scaled_integer_conic& u,
-                                                       const Scaled_integer_conic& v) {
+                                                       const Scaled_integer_conic& v,
+                                                       Sign* sign = nullptr) {
   Integer_scratch& s = Integer_scratch::get(); // (the result's integers are the only new ones)
   mpz_gcd(s.g, u.d.mpz(), v.d.mpz());
   mpz_divexact(s.mu, v.d.mpz(), s.g);
@@ -210,9 +213,21 @@ inline Integer_conic_coefficients primitive_difference(const Scaled_integer_coni
   }
   const mpz_srcptr zs[6] = {s.z[0], s.z[1], s.z[2], s.z[3], s.z[4], s.z[5]};
   content(zs, s.g, s.t);
+  if (sign) {
+    *sign = POSITIVE;
+    for (mpz_srcptr z : zs)
+      if (mpz_sgn(z) != 0) {
+        if (mpz_sgn(z) < 0) {
+          *sign = NEGATIVE;
+          mpz_neg(s.g, s.g); // (the content is > 0 unless all are zero)
+        }
+        break;
+      }
+  }
   Integer_conic_coefficients r; // each with its own representation, written in place
   for (int i = 0; i < 6; ++i) {
-    if (mpz_cmp_ui(s.g, 1) <= 0) mpz_set(r[i].mpz(), s.z[i]);
+    if (mpz_cmp_ui(s.g, 1) == 0 || mpz_sgn(s.g) == 0) mpz_set(r[i].mpz(), s.z[i]);
+    else if (mpz_cmp_si(s.g, -1) == 0) mpz_neg(r[i].mpz(), s.z[i]);
     else mpz_divexact(r[i].mpz(), s.z[i], s.g);
   }
   return r;

@@ -11,7 +11,8 @@ namespace Anisotropic_Voronoi_2 {
 
 /*!
  * \ingroup PkgAnisotropicVoronoi2Ref
- * Global control of the interval filters of `Bisector_conic_traits_2`. Defining
+ * Global control of the interval filters of `Bisector_conic_traits_2` (and of the signs
+ * that `Loose_anisotropic_voronoi_diagram_2` takes at vertices). Defining
  * `CGAL_AVD_BISECTOR_CONIC_EXACT_ONLY` before the first inclusion makes the exact path the
  * default; `set_exact_only()` switches at run time. `failures()` counts the decisions that
  * the filter left to the exact path (every one of them in exact-only mode).
