@@ -77,9 +77,12 @@ class Algebraic_x {
     std::shared_ptr<const Conic_2> f, g;
     Sign sign_at_a;
     mutable boost::optional<Algebraic_real> exact; // computed on first use, shared by copies
-    mutable boost::optional<std::array<Integer, 15>> pencil; // of f and g, on first use
+    // Of f and g, on first use. Seldom asked for: kept apart, since fifteen integers inline
+    // would double the size of every root.
+    mutable std::unique_ptr<const std::array<Integer, 15>> pencil;
     const std::array<Integer, 15>& pencil_coordinates() const {
-      if (!pencil) pencil = bisector_conic::pencil_coordinates(*f, *g);
+      if (!pencil)
+        pencil = std::make_unique<const std::array<Integer, 15>>(bisector_conic::pencil_coordinates(*f, *g));
       return *pencil;
     }
   };
@@ -101,13 +104,13 @@ public:
   Algebraic_x(std::shared_ptr<const Polynomial_1> p, double a, double b, Sign s_a)
     : interval(a, b), rational(false),
       root_(std::make_shared<const Root>(
-          Root{std::move(p), nullptr, nullptr, s_a, boost::none, boost::none})) {}
+          Root{std::move(p), nullptr, nullptr, s_a, boost::none, nullptr})) {}
   /// The same, for p = resultant_y(*f, *g), computed only if asked for.
   Algebraic_x(std::shared_ptr<const Conic_2> f, std::shared_ptr<const Conic_2> g, double a,
               double b, Sign s_a)
     : interval(a, b), rational(false),
       root_(std::make_shared<const Root>(
-          Root{nullptr, std::move(f), std::move(g), s_a, boost::none, boost::none})) {}
+          Root{nullptr, std::move(f), std::move(g), s_a, boost::none, nullptr})) {}
 
   /// The exact number (for a certified root, the kernel's root of p in its bracket).
   const Algebraic_real& exact() const {
