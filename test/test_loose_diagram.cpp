@@ -73,7 +73,7 @@ void expect_loose_definition(const Loose& d) {
   const Diagram::Geom_traits::Construct_bisector_coefficients_2 bisector;
   for (auto f = d.arrangement().faces_begin(); f != d.arrangement().faces_end(); ++f)
     if (!f->is_unbounded()) {
-      ASSERT_EQ(f->number_of_surfaces(), 1u);
+      ASSERT_TRUE(Loose::has_owner(f));
     }
   const std::size_t newest = d.sites().size() - 1;
   for (std::size_t i = 0; i < d.sites().size(); ++i) {

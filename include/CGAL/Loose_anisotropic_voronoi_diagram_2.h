@@ -8,6 +8,8 @@
 #include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Arr_observer.h>
+#include <CGAL/Arr_overlay_2.h>
+#include <CGAL/Surface_sweep_2/Arr_default_overlay_traits_base.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
 
 #include <boost/container/flat_map.hpp>
@@ -43,10 +45,15 @@ namespace CGAL {
 template <class K = Simple_cartesian<Gmpq>,
           class Backend = Anisotropic_Voronoi_2::Bisector_conic_backend<K>>
 class Loose_anisotropic_voronoi_diagram_2
-  : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend,
-                                                         Arr_walk_along_line_point_location> {
-  typedef Anisotropic_Voronoi_2::Voronoi_diagram_base_2<K, Backend,
-                                                        Arr_walk_along_line_point_location> Base;
+  : public Anisotropic_Voronoi_2::Voronoi_diagram_base_2<
+        K, Backend, Arr_walk_along_line_point_location,
+        Anisotropic_Voronoi_2::internal::Owner_arrangement_2<
+            Anisotropic_Voronoi_2::Env_paraboloid_traits_3<Backend, K>>> {
+  typedef Anisotropic_Voronoi_2::Voronoi_diagram_base_2<
+      K, Backend, Arr_walk_along_line_point_location,
+      Anisotropic_Voronoi_2::internal::Owner_arrangement_2<
+          Anisotropic_Voronoi_2::Env_paraboloid_traits_3<Backend, K>>>
+      Base;
   typedef typename Base::Base_arrangement Base_arrangement;
   typedef typename Base_arrangement::Face_handle Face_handle;
   typedef typename Base_arrangement::Halfedge_handle Halfedge_handle;
@@ -83,14 +90,21 @@ public:
   explicit Loose_anisotropic_voronoi_diagram_2(const Box_2& box) : Base(box) {
     for (const auto& side : this->backend().box_sides(box))
       CGAL::insert(static_cast<Base_arrangement&>(*this->arr_), side.first);
+    for (auto f = this->arr_->faces_begin(); f != this->arr_->faces_end(); ++f)
+      f->set_data(Anisotropic_Voronoi_2::internal::no_owner);
     attach();
   }
 
   /// A copy of a true diagram (Section 9 starts from the diagram of the input vertices).
   explicit Loose_anisotropic_voronoi_diagram_2(const Anisotropic_voronoi_diagram_2<K, Backend>& d)
     : Base(d.box()) {
-    this->arr_->assign(d.arrangement()); // which then uses d's traits object: share it
+    // The same faces with their owners' indices: an overlay with an arrangement without
+    // curves (the DCELs differ). On d's traits object, with the bisectors it keeps.
     this->traits_ = d.envelope_traits();
+    this->arr_ = std::make_unique<typename Base::Arrangement_2>(this->traits_.get());
+    const typename Base::Arrangement_2 empty(this->traits_.get());
+    Copy_owners copy;
+    CGAL::overlay(d.arrangement(), empty, *this->arr_, copy);
     this->sites_ = d.sites();
     for (std::size_t i = 0; i < this->sites_.size(); ++i) {
       taken_.emplace(this->sites_[i].point, i);
@@ -234,6 +248,21 @@ private:
     }
   };
 
+  // The overlay that copies a true diagram: each face takes the owner of the true face it
+  // lies in (the other arrangement has one face). The base does nothing for the vertices and
+  // edges; it is the one CGAL's Arr_face_overlay_traits derives from (which would read
+  // data() of the true diagram's faces, which have lists of surfaces instead).
+  typedef Anisotropic_voronoi_diagram_2<K, Backend> True_diagram;
+  struct Copy_owners
+    : _Arr_default_overlay_traits_base<typename True_diagram::Arrangement_2,
+                                       typename Base::Arrangement_2, typename Base::Arrangement_2> {
+    void create_face(typename True_diagram::Face_const_handle t,
+                     typename Base::Face_const_handle, Face_handle f) const {
+      f->set_data(True_diagram::has_owner(t) ? True_diagram::owner(t)
+                                             : Anisotropic_Voronoi_2::internal::no_owner);
+    }
+  };
+
   // Keeps the owner of a face that an inserted curve splits, records the faces that inserted
   // curves touch (a curve may also dangle in a face without splitting it), and the edges that
   // the bisector of the new site and `owner` is made of, pieces split from them included
@@ -272,7 +301,7 @@ private:
       for (std::size_t i : moving) move_anchor(i, f1);
     }
     void after_split_face(Face_handle f, Face_handle nf, bool) override {
-      nf->set_data(f->surfaces_begin(), f->surfaces_end());
+      nf->set_data(f->data());
       if (searched && searched->count(f)) searched->insert(nf);
       if (holding && holding->count(f)) holding->insert(nf);
       if (touched) touched->insert(nf);
@@ -450,7 +479,7 @@ private:
           f.push_back(g2);
         }
       });
-    for (Face_handle g : f) g->set_data(ps);
+    for (Face_handle g : f) g->set_data(ps.index);
     for (Face_handle g : f) reanchor(g);
     stats_.faces_merged += f.size();
     observer_.add_anchor(f.front());

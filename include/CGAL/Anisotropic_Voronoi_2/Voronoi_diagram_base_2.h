@@ -6,6 +6,7 @@
 #include <CGAL/Anisotropic_voronoi_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Env_paraboloid_traits_3.h>
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Face_owners.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Wedge_2.h>
 #include <CGAL/Arr_trapezoid_ric_point_location.h>
@@ -28,14 +29,16 @@ namespace Anisotropic_Voronoi_2 {
  * \ingroup PkgAnisotropicVoronoi2Ref
  * The part common to `CGAL::Anisotropic_voronoi_diagram_2` and
  * `CGAL::Loose_anisotropic_voronoi_diagram_2`: the sites, the box and an `Arrangement_2` of
- * exact curves (an `Envelope_diagram_2`) in which every face inside the box stores the
- * paraboloid of the one site that owns it. Every query below reads only these face owners,
- * so it means the same for both diagrams: the owners of an edge or a vertex are the owners
+ * exact curves in which every face inside the box names the one site that owns it (the
+ * true diagram's `Envelope_diagram_2` stores its paraboloid, the loose diagram's arrangement
+ * its index: `has_owner()` and `owner()` read both). Every query below reads only these face
+ * owners, so it means the same for both diagrams: the owners of an edge or a vertex are the owners
  * of the faces around it. `PointLocation` is the %CGAL point-location class template the
  * queries use.
  */
 template <class K, class Backend,
-          template <class> class PointLocation = Arr_trapezoid_ric_point_location>
+          template <class> class PointLocation = Arr_trapezoid_ric_point_location,
+          class Arrangement = Envelope_diagram_2<Env_paraboloid_traits_3<Backend, K>>>
 class Voronoi_diagram_base_2 {
 public:
   typedef K Kernel;
@@ -46,8 +49,8 @@ public:
   typedef typename Geom_traits::Site_2 Site_2;
   typedef typename Geom_traits::Metric_2 Metric_2;
   typedef Env_paraboloid_traits_3<Backend, K> Envelope_traits;
-  /// The arrangement: its faces inside the box store their owner's paraboloid.
-  typedef Envelope_diagram_2<Envelope_traits> Arrangement_2;
+  /// The arrangement: its faces inside the box name their owner.
+  typedef Arrangement Arrangement_2;
   typedef typename Arrangement_2::Point_2 Arr_point_2;
   typedef typename Arrangement_2::X_monotone_curve_2 Arr_curve_2;
   typedef typename Arrangement_2::Vertex_const_handle Vertex_const_handle;
@@ -85,12 +88,14 @@ public:
   }
 
   /// Does the face lie inside the box (and so have an owner)?
-  static bool has_owner(Face_const_handle f) { return f->number_of_surfaces() > 0; }
+  static bool has_owner(Face_const_handle f) {
+    return internal::Face_owners<Arrangement_2>::has_owner(f);
+  }
 
   /// The owner of a face inside the box. Precondition: has_owner(f).
   static std::size_t owner(Face_const_handle f) {
     CGAL_precondition(has_owner(f));
-    return f->surfaces_begin()->index;
+    return internal::Face_owners<Arrangement_2>::owner(f);
   }
 
   /// Indices (sorted) of the sites owning a face, or the faces around an edge or a vertex.
@@ -266,8 +271,8 @@ public:
   }
 
 protected:
-  // Point location works on the arrangement the envelope diagram derives from.
-  typedef typename Arrangement_2::Arrangement Base_arrangement;
+  // Point location and observers work on this one (what an envelope diagram derives from).
+  typedef typename internal::Face_owners<Arrangement_2>::Base_arrangement Base_arrangement;
   typedef PointLocation<Base_arrangement> Point_location;
   typedef Arr_point_location_result<Base_arrangement> Location;
 
