@@ -99,7 +99,9 @@ public:
   explicit Loose_anisotropic_voronoi_diagram_2(const Anisotropic_voronoi_diagram_2<K, Backend>& d)
     : Base(d.box()) {
     // The same faces with their owners' indices: an overlay with an arrangement without
-    // curves (the DCELs differ). On d's traits object, with the bisectors it keeps.
+    // curves (the DCELs differ). On d's traits object, with the bisectors it keeps (the
+    // arrangement made on the base's own traits goes first).
+    this->arr_.reset();
     this->traits_ = d.envelope_traits();
     this->arr_ = std::make_unique<typename Base::Arrangement_2>(this->traits_.get());
     const typename Base::Arrangement_2 empty(this->traits_.get());

@@ -32,9 +32,9 @@ namespace Anisotropic_Voronoi_2 {
  * exact curves in which every face inside the box names the one site that owns it (the
  * true diagram's `Envelope_diagram_2` stores its paraboloid, the loose diagram's arrangement
  * its index: `has_owner()` and `owner()` read both). Every query below reads only these face
- * owners, so it means the same for both diagrams: the owners of an edge or a vertex are the owners
- * of the faces around it. `PointLocation` is the %CGAL point-location class template the
- * queries use.
+ * owners, so it means the same for both diagrams: the owners of an edge or a vertex are the
+ * owners of the faces around it. `PointLocation` is the %CGAL point-location class template the
+ * queries use, `Arrangement` the arrangement (the true diagram's by default).
  */
 template <class K, class Backend,
           template <class> class PointLocation = Arr_trapezoid_ric_point_location,

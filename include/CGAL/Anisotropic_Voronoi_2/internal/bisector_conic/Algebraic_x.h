@@ -82,7 +82,8 @@ class Algebraic_x {
     mutable std::unique_ptr<const std::array<Integer, 15>> pencil;
     const std::array<Integer, 15>& pencil_coordinates() const {
       if (!pencil)
-        pencil = std::make_unique<const std::array<Integer, 15>>(bisector_conic::pencil_coordinates(*f, *g));
+        pencil = std::make_unique<const std::array<Integer, 15>>(
+            bisector_conic::pencil_coordinates(*f, *g));
       return *pencil;
     }
   };
