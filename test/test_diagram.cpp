@@ -2,6 +2,7 @@
 // nearest-site sampling, CGAL's Delaunay triangulation (M = I and its affine images), the
 // multiplicatively weighted special case, and hand-made degenerate configurations.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/sample_arc.h>
 #include <CGAL/Arr_naive_point_location.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/bounding_box.h>
@@ -257,6 +258,40 @@ TEST(Diagram, StrongAnisotropyBreaksTheWedgeConditions) {
     if (clear) {
       EXPECT_EQ(d.is_wedged(v), inside);
     }
+  }
+}
+
+TEST(Diagram, WedgedArcsAgreeWithSamplesAlongThem) {
+  // An arc is wedged iff all its points are inside the wedge of its owners: checked on
+  // double samples along it (both ends included), where every sample is clear of both
+  // wedge lines. Strong anisotropy, so that both answers occur.
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const std::vector<Site> s = random_sites(seed, 16);
+    const Diagram d(s.begin(), s.end());
+    int wedged = 0, unwedged = 0;
+    for (auto e : d.voronoi_arcs()) {
+      const std::vector<std::size_t> o = d.owners(e);
+      if (o.size() != 2 || s[o[0]].metric == s[o[1]].metric) continue;
+      bool inside = true, clear = true;
+      for (const auto& q : AV::internal::sample_arc(d, e, 32))
+        for (int k : {0, 1}) {
+          const Site &a = s[o[k]], &b = s[o[1 - k]];
+          const double dx = CGAL::to_double(b.point.x() - a.point.x()),
+                       dy = CGAL::to_double(b.point.y() - a.point.y());
+          const double qx = q.first - CGAL::to_double(a.point.x()),
+                       qy = q.second - CGAL::to_double(a.point.y());
+          const double m11 = CGAL::to_double(a.metric.m11()), m12 = CGAL::to_double(a.metric.m12()),
+                       m22 = CGAL::to_double(a.metric.m22());
+          const double val = m11 * qx * dx + m12 * (qx * dy + qy * dx) + m22 * qy * dy;
+          if (std::abs(val) < 1e-6) clear = false;
+          if (val <= 0) inside = false;
+        }
+      if (!clear) continue;
+      EXPECT_EQ(d.is_wedged(e), inside) << "seed " << seed;
+      (inside ? wedged : unwedged)++;
+    }
+    EXPECT_GT(wedged, 5) << "seed " << seed;
+    EXPECT_GT(unwedged, 0) << "seed " << seed;
   }
 }
 

@@ -203,18 +203,18 @@ public:
     return *wedge_report_;
   }
 
-  /// Is every point of the arc e inside wedge(u,v) of its owners u, v: one interior point is,
-  /// and neither line bounding the wedge meets its interior? (Two sites with the same metric
-  /// M have the line (q - (u+v)/2)^T M (v - u) = 0 as bisector, which the wedge contains.)
+  /// Is every point of the arc e inside wedge(u,v) of its owners u, v: neither line bounding
+  /// the wedge meets its interior, and one interior point is inside? (Two sites with the same
+  /// metric M have the line (q - (u+v)/2)^T M (v - u) = 0 as bisector, which the wedge
+  /// contains.) The lines first: a form then has one sign on the interior, that at an end
+  /// where intervals tell it (then no interior point needs constructing).
   bool is_wedged(Halfedge_const_handle e) const {
     const Backend& b = backend();
     boost::optional<Arr_point_2> q;
     bool ok = true;
     for_each_pair(owners(e), [&](std::size_t i, std::size_t j) {
       if (!ok || sites_[i].metric == sites_[j].metric) return;
-      if (!q) q = b.interior_point(e->curve());
       const Wedge w = wedge(i, j);
-      if (!w.contains(b, *q, b.to_interval(*q))) return void(ok = false);
       boost::optional<typename Backend::Conic_coefficients> f; // (if the backend asks)
       auto bisector = [&]() -> const typename Backend::Conic_coefficients& {
         if (!f) f = Geom_traits().construct_bisector_coefficients_2_object()(sites_[i], sites_[j]);
@@ -224,6 +224,15 @@ public:
         ok = ok && !b.line_meets_interior(
                        w.intervals(k), [&]() -> const std::array<FT, 3>& { return w.coefficients(k); },
                        e->curve(), bisector);
+      for (int k = 0; ok && k < 2; ++k) {
+        Sign s = w.sign_on(k, b.to_interval(e->source()->point()));
+        if (s == ZERO) s = w.sign_on(k, b.to_interval(e->target()->point()));
+        if (s == ZERO) {
+          if (!q) q = b.interior_point(e->curve());
+          s = w.sign_at(k, b, *q, b.to_interval(*q));
+        }
+        ok = s == POSITIVE;
+      }
     });
     return ok;
   }

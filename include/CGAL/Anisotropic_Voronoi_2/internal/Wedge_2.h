@@ -57,14 +57,16 @@ public:
   template <class Backend>
   Sign sign_at(int k, const Backend& backend, const typename Backend::Point_2& p,
                const std::array<Interval_nt<>, 2>& box) const {
-    {
-      const Upward_rounding upward;
-      const Form_intervals& l = approx_[k];
-      const Fast_interval r = fast(l[0]) * fast(box[0]) + fast(l[1]) * fast(box[1]) + fast(l[2]);
-      if (r.inf() > 0) return POSITIVE;
-      if (r.sup() < 0) return NEGATIVE;
-    }
-    return exact()[k].sign_at(backend, p, box);
+    const Sign s = sign_on(k, box);
+    return s != ZERO ? s : exact()[k].sign_at(backend, p, box);
+  }
+
+  /// The sign of form k on the whole of `box` if the enclosures tell it, else ZERO.
+  Sign sign_on(int k, const std::array<Interval_nt<>, 2>& box) const {
+    const Upward_rounding upward;
+    const Form_intervals& l = approx_[k];
+    const Fast_interval r = fast(l[0]) * fast(box[0]) + fast(l[1]) * fast(box[1]) + fast(l[2]);
+    return r.inf() > 0 ? POSITIVE : r.sup() < 0 ? NEGATIVE : ZERO;
   }
 
   /// Is p inside the open wedge?
