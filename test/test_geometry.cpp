@@ -56,6 +56,14 @@ TEST(Metric, RejectsBadTensorsWithNamedItem) {
   EXPECT_THROW(Metric::from_doubles(std::nan(""), 0, 1), AV::Invalid_metric_error);
   EXPECT_THROW(Metric::from_doubles(std::numeric_limits<double>::infinity(), 0, 1),
                AV::Invalid_metric_error);
+  // Nearly singular, where no interval in doubles tells the sign of det = m22 - 1:
+  // decided exactly, with the same answer as the rational determinant.
+  const FT e = FT(1) / FT(1LL << 40) / FT(1LL << 40); // 2^-80
+  EXPECT_NO_THROW(Metric(FT(1), FT(1), FT(1) + e));
+  EXPECT_THROW(Metric(FT(1), FT(1), FT(1) - e), AV::Invalid_metric_error);
+  EXPECT_THROW(Metric(FT(1) + e, FT(1) + e, FT(1) + e), AV::Invalid_metric_error); // det 0
+  EXPECT_NO_THROW(Metric(e * e, FT(0), FT(1)));
+  EXPECT_THROW(Metric(-e * e, FT(0), FT(1)), AV::Invalid_metric_error);
   try {
     Metric(FT(1), FT(2), FT(1), "metric of site 7");
     FAIL();

@@ -56,6 +56,13 @@ TEST(ParseDecimal, IsExact) {
   Q tiny;
   mpq_set_str(tiny.mpq(), "1/1000000000000000000000000000000", 10);
   EXPECT_EQ(*parse_decimal("1e-30"), tiny);
+  // Every power of ten, on both sides of those the parser keeps (below 10^64).
+  Q p(1);
+  for (int k = 0; k <= 80; ++k, p *= 10) {
+    EXPECT_EQ(*parse_decimal("3e" + std::to_string(k)), 3 * p) << k;
+    EXPECT_EQ(*parse_decimal("-7e-" + std::to_string(k)), Q(-7) / p) << k;
+    EXPECT_EQ(*parse_decimal("0." + std::string(k, '0') + "25"), Q(1, 4) / p) << k;
+  }
 }
 
 TEST(ParseDecimal, RejectsNonDecimals) {

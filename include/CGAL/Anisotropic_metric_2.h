@@ -3,6 +3,8 @@
 #define CGAL_ANISOTROPIC_METRIC_2_H
 
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -47,7 +49,7 @@ public:
   Anisotropic_metric_2(const FT& m11, const FT& m12, const FT& m22,
                        const std::string& what = "metric")
     : m11_(m11), m12_(m12), m22_(m22) {
-    if (!(m11_ > 0) || !(m11_ * m22_ - m12_ * m12_ > 0)) {
+    if (!is_positive_definite()) {
       std::ostringstream os;
       os << what << " is not positive definite (m11=" << CGAL::to_double(m11_)
          << ", m12=" << CGAL::to_double(m12_) << ", m22=" << CGAL::to_double(m22_) << ")";
@@ -97,6 +99,18 @@ public:
   }
 
 private:
+  // m11 > 0 and det > 0: in intervals, which decide for all but nearly singular metrics
+  // (a site file or a mesh has thousands), else exactly.
+  bool is_positive_definite() const {
+    {
+      typedef Interval_nt<> I;
+      using Anisotropic_Voronoi_2::internal::to_interval;
+      const I a(to_interval(m11_)), b(to_interval(m12_)), c(to_interval(m22_));
+      if (a.inf() > 0 && (a * c - CGAL::square(b)).inf() > 0) return true;
+    }
+    return m11_ > 0 && m11_ * m22_ - m12_ * m12_ > 0;
+  }
+
   FT m11_, m12_, m22_;
 };
 

@@ -31,6 +31,20 @@ namespace IO {
 /// than turned into a rational with thousands of digits.
 constexpr long max_decimal_exponent = 9999;
 
+namespace internal {
+
+// r = 10^k; the powers a file's literals use (a few dozen) are kept: computing one took a
+// fifth of reading a site file.
+inline void power_of_ten(mpz_ptr r, unsigned long k) {
+  constexpr unsigned long kept = 64;
+  if (k >= kept) return mpz_ui_pow_ui(r, 10, k);
+  thread_local std::vector<Gmpz> powers{Gmpz(1)};
+  while (powers.size() <= k) powers.push_back(powers.back() * 10);
+  mpz_set(r, powers[k].mpz());
+}
+
+} // namespace internal
+
 /*!
  * The exact value of a decimal literal `[+-]digits[.digits][(e|E)[+-]digits]` (digits may be
  * missing on one side of the point, not both), or none for anything else: `nan`, `inf`, hex,
@@ -66,11 +80,10 @@ inline boost::optional<Gmpq> parse_decimal(const std::string& s) {
   mpz_set_str(num, digits.c_str(), 10);
   if (negative) mpz_neg(num, num);
   const long shift = exponent - static_cast<long>(frac_digits);
+  internal::power_of_ten(den, static_cast<unsigned long>(shift < 0 ? -shift : shift));
   if (shift < 0) {
-    mpz_ui_pow_ui(den, 10, static_cast<unsigned long>(-shift));
     mpq_canonicalize(r.mpq());
-  } else {
-    mpz_ui_pow_ui(den, 10, static_cast<unsigned long>(shift)); // (den as scratch)
+  } else { // (den as scratch)
     mpz_mul(num, num, den);
     mpz_set_ui(den, 1);
   }
