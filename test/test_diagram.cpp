@@ -229,6 +229,17 @@ TEST(Diagram, OrphansAreFacesAwayFromTheirSite) {
   EXPECT_EQ(home.size(), s.size());
 }
 
+// The form of wedge(a, b) at a (Definition 2) in doubles, (q - a)^T M_a (b - a), at q.
+double wedge_form(const Site& a, const Site& b, const std::pair<double, double>& q) {
+  const double dx = CGAL::to_double(b.point.x() - a.point.x()),
+               dy = CGAL::to_double(b.point.y() - a.point.y());
+  const double qx = q.first - CGAL::to_double(a.point.x()),
+               qy = q.second - CGAL::to_double(a.point.y());
+  const double m11 = CGAL::to_double(a.metric.m11()), m12 = CGAL::to_double(a.metric.m12()),
+               m22 = CGAL::to_double(a.metric.m22());
+  return m11 * qx * dx + m12 * (qx * dy + qy * dx) + m22 * qy * dy;
+}
+
 TEST(Diagram, StrongAnisotropyBreaksTheWedgeConditions) {
   const std::vector<Site> s = random_sites(1, 16);
   const Diagram d(s.begin(), s.end());
@@ -244,14 +255,7 @@ TEST(Diagram, StrongAnisotropyBreaksTheWedgeConditions) {
     for (std::size_t i : o)
       for (std::size_t j : o) {
         if (i == j) continue;
-        const Site &a = s[i], &b = s[j];
-        const double dx = CGAL::to_double(b.point.x() - a.point.x()),
-                     dy = CGAL::to_double(b.point.y() - a.point.y());
-        const double qx = q.first - CGAL::to_double(a.point.x()),
-                     qy = q.second - CGAL::to_double(a.point.y());
-        const double m11 = CGAL::to_double(a.metric.m11()), m12 = CGAL::to_double(a.metric.m12()),
-                     m22 = CGAL::to_double(a.metric.m22());
-        const double val = m11 * qx * dx + m12 * (qx * dy + qy * dx) + m22 * qy * dy;
+        const double val = wedge_form(s[i], s[j], q);
         if (std::abs(val) < 1e-9) clear = false;
         if (val <= 0) inside = false;
       }
@@ -275,14 +279,7 @@ TEST(Diagram, WedgedArcsAgreeWithSamplesAlongThem) {
       bool inside = true, clear = true;
       for (const auto& q : AV::internal::sample_arc(d, e, 32))
         for (int k : {0, 1}) {
-          const Site &a = s[o[k]], &b = s[o[1 - k]];
-          const double dx = CGAL::to_double(b.point.x() - a.point.x()),
-                       dy = CGAL::to_double(b.point.y() - a.point.y());
-          const double qx = q.first - CGAL::to_double(a.point.x()),
-                       qy = q.second - CGAL::to_double(a.point.y());
-          const double m11 = CGAL::to_double(a.metric.m11()), m12 = CGAL::to_double(a.metric.m12()),
-                       m22 = CGAL::to_double(a.metric.m22());
-          const double val = m11 * qx * dx + m12 * (qx * dy + qy * dx) + m22 * qy * dy;
+          const double val = wedge_form(s[o[k]], s[o[1 - k]], q);
           if (std::abs(val) < 1e-6) clear = false;
           if (val <= 0) inside = false;
         }

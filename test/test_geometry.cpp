@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 namespace {
 
@@ -460,6 +461,50 @@ TEST(ArcBounds, RationalIntervalsWithoutMpfrAreTight) {
 // sqrt_upward (no switch of the rounding mode): lo^2 <= x <= hi^2 exactly, with hi the
 // rounded-up root and lo the double below it, on squares of doubles (exact roots), on
 // doubles that are not squares, tiny and huge ones, and intervals reaching below 0.
+TEST(ArcBounds, UpwardRoundingNestsPerThreadAndRestores) {
+  namespace I = AV::internal;
+  for (CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_TOWARDZERO, CGAL_FE_UPWARD}) {
+    CGAL::FPU_set_cw(mode);
+    CGAL::FPU_CW_t inside, nested, after_nested, after_throw, in_thread, thread_after;
+    {
+      const I::Upward_rounding outer;
+      inside = CGAL::FPU_get_cw();
+      {
+        const I::Upward_rounding inner;
+        nested = CGAL::FPU_get_cw();
+      }
+      after_nested = CGAL::FPU_get_cw();
+      try {
+        const I::Upward_rounding inner;
+        throw 1;
+      } catch (int) {
+      }
+      after_throw = CGAL::FPU_get_cw();
+      std::thread([&] { // another thread has its own scopes
+        CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+        {
+          const I::Upward_rounding own;
+          in_thread = CGAL::FPU_get_cw();
+        }
+        thread_after = CGAL::FPU_get_cw();
+      }).join();
+    }
+    const CGAL::FPU_CW_t restored = CGAL::FPU_get_cw();
+    try {
+      const I::Upward_rounding outer;
+      throw 1;
+    } catch (int) {
+    }
+    const CGAL::FPU_CW_t restored_after_throw = CGAL::FPU_get_cw();
+    CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+    for (CGAL::FPU_CW_t m : {inside, nested, after_nested, after_throw, in_thread})
+      EXPECT_EQ(m, CGAL_FE_UPWARD) << mode;
+    EXPECT_EQ(thread_after, CGAL_FE_TONEAREST);
+    EXPECT_EQ(restored, mode);
+    EXPECT_EQ(restored_after_throw, mode);
+  }
+}
+
 TEST(ArcBounds, SquareRootsWithoutSwitchingTheRoundingMode) {
   namespace I = AV::internal;
   std::mt19937 rng(17);

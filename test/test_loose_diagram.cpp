@@ -373,6 +373,31 @@ TEST(Loose, BadInsertionsLeaveTheDiagramUnchanged) {
   expect_loose_definition(d);
 }
 
+TEST(Loose, InsertionLeavesTheRoundingModeAsItFoundIt) {
+  // An insertion rounds upward throughout (for its filters) and restores the caller's mode,
+  // also when it throws; the diagram does not depend on that mode.
+  const std::vector<Site> s = AV::random_sites<K>(4, 12, 10);
+  Loose reference(unit);
+  for (const Site& v : s) reference.insert(v);
+  for (const CGAL::FPU_CW_t mode : {CGAL_FE_TONEAREST, CGAL_FE_DOWNWARD, CGAL_FE_UPWARD}) {
+    const CGAL::FPU_CW_t caller = CGAL::FPU_get_cw();
+    CGAL::FPU_set_cw(mode);
+    Loose d(unit);
+    for (const Site& v : s) d.insert(v);
+    bool thrown = false;
+    try {
+      d.insert(s[3]);
+    } catch (const AV::Duplicate_site_error&) {
+      thrown = true;
+    }
+    const CGAL::FPU_CW_t after = CGAL::FPU_get_cw();
+    CGAL::FPU_set_cw(caller);
+    EXPECT_TRUE(thrown);
+    EXPECT_EQ(after, mode);
+    EXPECT_EQ(signature(d), signature(reference));
+  }
+}
+
 TEST(Loose, HintedInsertionEqualsLocatedInsertion) {
   const std::vector<Site> s = AV::random_sites<K>(10, 10, 10);
   Loose a(unit), b(unit);

@@ -5,6 +5,7 @@
 
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Local_point_location.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Filter_control.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/arc_bounds.h>
 #include <CGAL/Arr_observer.h>
@@ -144,7 +145,8 @@ public:
    * of another site; the diagram is then unchanged. (A metric that is not positive definite
    * cannot become a Site_2: its constructor throws Invalid_metric_error.) An error of the
    * arrangement traits during the overlay (the conic backend may throw Backend_error) leaves
-   * the diagram in an unspecified state.
+   * the diagram in an unspecified state. The rounding mode is the caller's again afterwards,
+   * also when it throws (upward during the call if the backend allows, see any_rounding_mode).
    */
   std::size_t insert(const Site_2& s) { return insert_from(s, boost::none, {}); }
 
@@ -353,6 +355,11 @@ private:
 
   std::size_t insert_from(const Site_2& s, boost::optional<Face_const_handle> hint,
                           const std::vector<std::size_t>& near) {
+    // One switch of the rounding mode for the whole insertion, if the backend allows: its
+    // filters then find it upward and leave it alone (a switch and its restore cost 7% of an
+    // insertion when each filter made its own). Its other floating-point work only chooses
+    // (clipping margins), never decides.
+    const Anisotropic_Voronoi_2::internal::Upward_rounding_if<Backend::any_rounding_mode> upward;
     const std::size_t n = this->sites_.size();
     this->check_new_site(s, n, taken_);
     new_bisectors_.clear();

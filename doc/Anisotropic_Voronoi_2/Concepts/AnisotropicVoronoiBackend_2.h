@@ -95,6 +95,14 @@ A short name of the backend, as the `avd` tool accepts it after `--backend`
 static const char* name();
 
 /*!
+Whether every operation of the backend and of its arrangement traits is correct in any
+rounding mode (interval code setting the mode it needs, exact arithmetic that does not depend
+on it). A loose insertion and a wedge report then run under one upward-rounding scope, so
+that the filters inside need not switch the mode; otherwise each filter switches it itself.
+*/
+static constexpr bool any_rounding_mode;
+
+/*!
 The arrangement traits object the backend uses.
 */
 const Arr_traits& arr_traits() const;

@@ -49,6 +49,7 @@ public:
   typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
 
   static const char* name() { return "algebraic"; }
+  static constexpr bool any_rounding_mode = false; // (not established for CGAL's algebraic kernel)
 
   const Arr_traits& arr_traits() const { return traits_; }
 

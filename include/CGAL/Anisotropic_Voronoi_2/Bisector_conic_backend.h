@@ -46,6 +46,7 @@ public:
   typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
 
   static const char* name() { return "bisector"; }
+  static constexpr bool any_rounding_mode = true; // (intervals set their mode, GMP needs none)
 
   const Arr_traits& arr_traits() const { return traits_; }
 

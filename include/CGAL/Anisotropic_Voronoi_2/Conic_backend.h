@@ -106,6 +106,7 @@ public:
   typedef boost::variant<X_monotone_curve_2, Point_2> Curve_or_point;
 
   static const char* name() { return "conic"; }
+  static constexpr bool any_rounding_mode = false; // (CORE's filters assume rounding to nearest)
 
   const Arr_traits& arr_traits() const { return traits_; }
 

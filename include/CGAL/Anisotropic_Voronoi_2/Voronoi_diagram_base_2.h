@@ -8,6 +8,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Face_owners.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/Wedge_2.h>
 #include <CGAL/Arr_trapezoid_ric_point_location.h>
 #include <CGAL/envelope_3.h>
@@ -192,6 +193,7 @@ public:
    */
   Wedge_report wedge_report() const {
     if (!wedge_report_) {
+      const internal::Upward_rounding_if<Backend::any_rounding_mode> upward; // (once for all)
       Wedge_report r;
       for (Halfedge_const_handle e : voronoi_arcs())
         if (!is_wedged(e)) r.unwedged_arcs.push_back(e);

@@ -37,6 +37,14 @@ private:
   FPU_CW_t old_;
 };
 
+/// An Upward_rounding if `enabled` (a backend's any_rounding_mode), else nothing.
+template <bool enabled>
+struct Upward_rounding_if : Upward_rounding {};
+template <>
+struct Upward_rounding_if<false> {
+  Upward_rounding_if() {} // (user-provided: an unused scope is no warning)
+};
+
 /// The square root of [max(0, lo), hi], hi >= 0, while the rounding is upward. CGAL's sqrt() switches to
 /// downward rounding for the lower end and back (two writes of the control register, which
 /// cost more than the roots): here the lower end is the double below the rounded-up root.
