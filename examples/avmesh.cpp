@@ -221,7 +221,8 @@ int run(const Options& o) {
               << r.violators_inserted << " violators (" << r.arc_violators << " on arcs), " << r.vetoed
               << " vetoed by encroachment)\n"
               << "splits off midpoint: " << r.splits_moved << " (into the encroaching cell), "
-              << r.splits_outside_cells << " (no point of the cell found)\n"
+              << r.splits_outside_cells << " (no point of the cell found), " << r.splits_on_small_angle_shells
+              << " (kept on shells at small input angles)\n"
               << "triangles:          " << m.triangles.size() << "\n"
               << "min angle (metric): " << min_angle << " degrees (bound " << o.min_angle << ")\n";
     if (o.max_radius > 0)

@@ -525,6 +525,31 @@ TEST(Mesher, SmallInputAngleTerminatesAndIsReported) {
   EXPECT_FALSE(mesher.report().forced_triangles.empty());
 }
 
+// Input angles that are small only in the metric: 16 and 25 degrees in M at the 45-degree
+// corners of this triangle, M being `avmesh --metric const:0.3,0.1,30` (size 0.3 along 30
+// degrees, 0.1 across). Split points moved into the encroaching cell put each segment's
+// split at the angle's cosine times the other's distance to the vertex, and the two segments
+// split each other towards it without end (the budget was reached at 400 sites, every one a
+// split); kept on the shells, they stop.
+TEST(Mesher, SmallMetricInputAngleKeepsSplitsOnShellsAndTerminates) {
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6), i1 = 1 / 0.09, i2 = 1 / 0.01;
+  const Field field = constant(c * c * i1 + s * s * i2, s * c * (i1 - i2), s * s * i1 + c * c * i2);
+  Mesher mesher(polygon({Point(0, 0), Point(1, 0), Point(0, 1)}), Traits(field), Criteria(20, 0), 400);
+  mesher.refine_mesh();
+  EXPECT_FALSE(mesher.report().budget_exhausted);
+  EXPECT_FALSE(mesher.report().unresolved);
+  ASSERT_EQ(mesher.report().input_angle_warnings.size(), 2u);
+  for (const auto& w : mesher.report().input_angle_warnings) {
+    EXPECT_NE(w.vertex, 0u);
+    EXPECT_LT(w.degrees, 30);
+  }
+  EXPECT_GT(mesher.report().splits_on_small_angle_shells, 0u);
+  EXPECT_LT(mesher.report().sites, 40u);
+  const Mesh m = mesher.mesh();
+  expect_valid_triangulation(m, mesher.pslg(), FT(1, 2));
+  expect_quality(m, mesher, field, 20, 0);
+}
+
 TEST(Mesher, GammaAndInputAngleBoundFollowTheorem11) {
   Mesher mesher(unit_square(), Traits(constant(1, 0, 1)), Criteria(10, 0));
   EXPECT_NEAR(mesher.report().gamma, 1.0629, 1e-4);

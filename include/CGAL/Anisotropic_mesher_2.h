@@ -70,13 +70,16 @@ struct Null_mesher_visitor {
  * closer (as each measures) than a and b to some point of ab; it is split at its anisotropic
  * midpoint d_a(z) = d_b(z), rounded to a rational point on the segment
  * (Traits::Construct_split_parameter_2), or on a concentric shell around an input vertex where
- * segments meet (Traits::Construct_shell_parameter_2). Face level: a Voronoi vertex q in Omega is a violator
- * when it is not wedged or its dual triangle is inverted, has an angle below the bound or is
- * too large, as measured by the metric at the triangle's three vertices and its centroid. q is
- * rounded to a rational point (Traits::Round_point_2), which must lie in a cell of q's owners;
- * if it would encroach upon a subsegment it is not inserted and the subsegment is split
- * instead, as in Mesh_2's levels. Triangles whose small angle is an input angle between two
- * segments (Theorem 11's condition fails there) are left alone and reported.
+ * segments meet (Traits::Construct_shell_parameter_2); moved into the encroaching cell when it
+ * lies outside, unless it is on a shell around an input angle that fails Theorem 11's
+ * condition (there the shells are what stops the segments from splitting each other).
+ * Face level: a Voronoi vertex q in Omega is a violator when it is not wedged or its dual
+ * triangle is inverted, has an angle below the bound or is too large, as measured by the
+ * metric at the triangle's three vertices and its centroid. q is rounded to a rational point
+ * (Traits::Round_point_2), which must lie in a cell of q's owners; if it would encroach upon
+ * a subsegment it is not inserted and the subsegment is split instead, as in Mesh_2's levels.
+ * Triangles whose small angle is an input angle between two segments (Theorem 11's condition
+ * fails there) are left alone and reported.
  *
  * Refinement stops when no violator is left, or when the diagram has `max_sites` sites; the
  * report says which.
@@ -110,6 +113,7 @@ public:
     std::size_t arc_violators = 0;         ///< of those inserted, wedge violators on arcs
     std::size_t splits_moved = 0;          ///< split off the midpoint to lie in the encroaching cell
     std::size_t splits_outside_cells = 0;  ///< no point of the cell found: split at the midpoint
+    std::size_t splits_on_small_angle_shells = 0; ///< kept on a shell around a warned input angle
     std::size_t stale_violators = 0;       ///< gone by the time they were treated
     std::size_t rounding_failures = 0;     ///< coarse rounding left the vertex's cells
     bool budget_exhausted = false;         ///< stopped by max_sites
@@ -415,7 +419,11 @@ private:
   // its end when that end is an input vertex where segments meet and the other end is not;
   // or, when that point is outside, at the point nearest it in the cell of a site that
   // encroaches upon the subsegment (Section 9): the cell `vetoed` would have (a violator not
-  // inserted), else those of the sites of the diagram.
+  // inserted), else those of the sites of the diagram. Not around an input angle that fails
+  // Theorem 11's condition: there the shell stays, as in Triangle. Moved into the cell of a
+  // site on the other segment, the split would lie at a fixed fraction (the angle's cosine)
+  // of that site's distance to the vertex, and the two segments would split each other
+  // ever closer to it; on shells of equal radii neither encroaches upon the other.
   void split(std::size_t i, const Site_2* vetoed = nullptr) {
     Subsegment s = subs_[i];
     const auto& sites = diagram_->sites();
@@ -426,6 +434,12 @@ private:
       const std::size_t apex = a_corner ? s.a : s.b;
       const double length = std::sqrt(CGAL::to_double(sites[apex].metric.squared_length(B - A)));
       t = traits_.construct_shell_parameter_2_object()(t, a_corner ? s.ta : s.tb, length, s.ta, s.tb);
+      if (small_input_angle_at_[apex]) {
+        ++report_.splits_on_small_angle_shells;
+        split_at(i, t);
+        ++report_.segment_splits;
+        return;
+      }
     }
     std::vector<const Site_2*> encroaching;
     if (vetoed) encroaching.push_back(vetoed);
@@ -677,6 +691,7 @@ private:
     report_.input_angle_bound_degrees = Anisotropic_Voronoi_2::input_angle_bound_degrees(report_.gamma);
     const FT g2(report_.gamma * report_.gamma);
     std::vector<std::vector<std::size_t>> at(X_.vertices.size());
+    small_input_angle_at_.assign(X_.vertices.size(), false);
     for (std::size_t s = 0; s < X_.segments.size(); ++s)
       for (std::size_t e : X_.segments[s]) at[e].push_back(s);
     typename Anisotropic_voronoi_traits_2<Kernel>::Satisfies_input_angle_condition_2 ok;
@@ -691,6 +706,7 @@ private:
                            std::sqrt(CGAL::to_double(M.squared_length(u)) * CGAL::to_double(M.squared_length(w)));
           report_.input_angle_warnings.push_back(
             {v, {at[v][i], at[v][j]}, std::acos((std::max)(-1.0, (std::min)(1.0, c))) * 180 / M_PI});
+          small_input_angle_at_[v] = true;
         }
   }
 
@@ -762,6 +778,7 @@ private:
   std::vector<int> marker_;
   std::vector<Subsegment> subs_;
   std::vector<std::size_t> segments_at_; // input segments at each input vertex
+  std::vector<bool> small_input_angle_at_; // an input vertex with an input-angle warning
   std::deque<std::size_t> encroached_;
   std::deque<Violator> violators_;
   std::map<Triangle, Mesh_2::Face_badness> badness_; // of the triangles judged so far
