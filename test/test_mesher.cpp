@@ -896,6 +896,9 @@ TEST_P(BundledDomains, ValidMeshMeetingTheBounds) {
 INSTANTIATE_TEST_SUITE_P(Mesher, BundledDomains, ::testing::Values(
   Bundled_case{"A.poly", "identity", 0},
   Bundled_case{"face.poly", "const:0.3,0.1,30", 0},
+  // (input angles down to 4.1 degrees: with splits moved off the shells there, refinement
+  // went past 3700 sites without end)
+  Bundled_case{"la.poly", "identity", 0},
   Bundled_case{"double_hex3.poly", "identity", 0.1},
   Bundled_case{"ugawg_cube_cylinder_z0.poly", "polar2:h0=0.05", 0},
   Bundled_case{"unit_square.poly", "linear:h0=0.02,hx=0.3", 2}));
