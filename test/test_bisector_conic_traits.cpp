@@ -641,6 +641,57 @@ TEST(CertifiedRoots, IntervalResultantHasTheExactSigns) {
   EXPECT_GT(decided, total * 9 / 10);
 }
 
+// narrowed() tightens a certified root's bracket with its exact polynomial: on random pairs
+// of conics, from a bracket 1/16 of its distance to the nearest other root wide (as a
+// bracket certified from interval coefficients can be), the root stays inside, the bracket
+// only shrinks, the representation is shared, and the width comes down to a few ulps.
+TEST(CertifiedRoots, NarrowedKeepsTheRootInATighterBracket) {
+  namespace B = AV::internal::bisector_conic;
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> D(-1000, 1000);
+  int roots = 0, tight = 0;
+  for (int k = 0; k < 300; ++k) {
+    std::array<Z, 6> a, b;
+    for (Z& z : a) z = Z(D(rng));
+    for (Z& z : b) z = Z(D(rng));
+    a[2] = Z(D(rng) | 1);
+    b[2] = Z(D(rng) | 1);
+    const auto f = std::make_shared<const Conic>(a), g = std::make_shared<const Conic>(b);
+    const B::Polynomial_1 p = B::resultant_y(*f, *g);
+    if (p.degree() < 1) continue;
+    std::vector<std::pair<B::Algebraic_real, int>> z;
+    B::Algebraic_kernel::Solve_1()(p, std::back_inserter(z));
+    auto approx = [](const B::Algebraic_real& v) {
+      const B::Interval e = B::Algebraic_x(v).interval;
+      return 0.5 * e.inf() + 0.5 * e.sup();
+    };
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      if (z[i].second != 1) continue;
+      const double r = approx(z[i].first);
+      double gap = 1;
+      for (std::size_t j = 0; j < z.size(); ++j)
+        if (j != i) gap = std::min(gap, std::abs(approx(z[j].first) - r));
+      const double lo = r - gap / 16, hi = r + gap / 16;
+      const CGAL::Sign s = CGAL::sign(B::evaluate(p, Q(lo)));
+      if (s == CGAL::ZERO || CGAL::sign(B::evaluate(p, Q(hi))) != -s) continue;
+      const B::Algebraic_x x(f, g, lo, hi, s);
+      const B::Algebraic_x n = B::narrowed(x);
+      ++roots;
+      EXPECT_TRUE(n.shares_root(x));
+      EXPECT_GE(n.interval.inf(), lo);
+      EXPECT_LE(n.interval.sup(), hi);
+      EXPECT_EQ(z[i].first.compare(Q(n.interval.inf())), CGAL::LARGER) << "k " << k;
+      EXPECT_EQ(z[i].first.compare(Q(n.interval.sup())), CGAL::SMALLER) << "k " << k;
+      if (n.interval.sup() - n.interval.inf() <= 1e-12 * std::max(1.0, std::abs(r))) ++tight;
+    }
+  }
+  EXPECT_GT(roots, 200);
+  EXPECT_GT(tight, roots * 9 / 10);
+  const B::Algebraic_x q(Q(1, 3)); // not a certified root: as it is
+  EXPECT_EQ(B::narrowed(q).interval.inf(), q.interval.inf());
+  EXPECT_EQ(B::narrowed(q).interval.sup(), q.interval.sup());
+}
+
 TEST(CertifiedRoots, HugeCoefficientsStayInTheFilter) {
   // 2^1100 (x^2 + y^2) - (2^1100 + 1) = 0: a circle of radius just above 1 whose primitive
   // coefficients overflow doubles. Scaled intervals keep every decision in the filter.

@@ -424,10 +424,15 @@ private:
         !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots, known))
       roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
     for (const auto& r : roots) {
-      const Algebraic_x& x = r.first;
-      if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x)) &&
-          cmp_y(c1.y(), c2.y(), x) != EQUAL)
-        continue;
+      Algebraic_x x = r.first;
+      // (a bracket too wide for the branches is narrowed with the exact resultant first:
+      // cheaper than the exact comparison, which it mostly spares)
+      if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x))) {
+        x = internal::bisector_conic::narrowed(x);
+        if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x)) &&
+            cmp_y(c1.y(), c2.y(), x) != EQUAL)
+          continue;
+      }
       const Point_2* end = nullptr;
       for (const Point_2* e : {&c1.left(), &c1.right(), &c2.left(), &c2.right()})
         if (cmp(e->x(), x) == EQUAL) end = e; // on both arcs at x, so the intersection

@@ -321,6 +321,40 @@ inline bool certified_simple_roots(const std::vector<Interval>& v, double lo, do
   return true;
 }
 
+/*!
+ * A certified root x with its bracket narrowed by bisection, the signs taken from its exact
+ * polynomial with the coefficients rounded to intervals. A bracket certified from the
+ * resultant's interval coefficients stops where they cannot tell the sign, which
+ * cancellation can make 1e-5 wide; near a vertical tangent the branches over it then overlap,
+ * and only the exact path could tell them apart. The same root (shared representation) with
+ * a tighter enclosure; x itself if it is not a certified root, or if the exact polynomial
+ * does not confirm the bracket's signs.
+ */
+inline Algebraic_x narrowed(const Algebraic_x& x) {
+  const Polynomial_1* p = x.certified_polynomial();
+  if (!p || x.rational) return x;
+  const Upward_rounding upward; // once for all the evaluations
+  const std::vector<Interval> v = scaled_intervals(*p);
+  const Sign below = x.sign_below();
+  double a = x.interval.inf(), b = x.interval.sup();
+  if (certified_sign(v, a) != below || certified_sign(v, b) != -below) return x;
+  for (bool shrunk = true; shrunk;) { // (off the middle when the root is too near it)
+    shrunk = false;
+    for (double t : {0.5, 0.25, 0.75}) {
+      const double m = a + t * (b - a);
+      if (!(m > a && m < b)) continue;
+      const Sign s = certified_sign(v, m);
+      if (s == ZERO) continue;
+      (s == below ? a : b) = m;
+      shrunk = true;
+      break;
+    }
+  }
+  Algebraic_x r = x;
+  r.interval = Interval(a, b);
+  return r;
+}
+
 /// Real roots (sorted) of a non-zero polynomial, with their multiplicities: the kernel's.
 inline std::vector<std::pair<Algebraic_x, int>> real_roots(const Polynomial_1& p) {
   std::vector<std::pair<Algebraic_x, int>> r;
