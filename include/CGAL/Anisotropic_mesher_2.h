@@ -430,26 +430,26 @@ private:
     const Point_2 &A = X_.vertices[X_.segments[s.segment][0]], &B = X_.vertices[X_.segments[s.segment][1]];
     FT t = traits_.construct_split_parameter_2_object()(sites[s.a], sites[s.b], s.ta, s.tb);
     const bool a_corner = is_corner(s.a), b_corner = is_corner(s.b);
+    bool keep_shell = false;
     if (a_corner != b_corner) {
       const std::size_t apex = a_corner ? s.a : s.b;
       const double length = std::sqrt(CGAL::to_double(sites[apex].metric.squared_length(B - A)));
       t = traits_.construct_shell_parameter_2_object()(t, a_corner ? s.ta : s.tb, length, s.ta, s.tb);
-      if (small_input_angle_at_[apex]) {
-        ++report_.splits_on_small_angle_shells;
-        split_at(i, t);
-        ++report_.segment_splits;
-        return;
-      }
+      keep_shell = small_input_angle_at_[apex];
     }
-    std::vector<const Site_2*> encroaching;
-    if (vetoed) encroaching.push_back(vetoed);
-    else
-      for (std::size_t w = 0; w < sites.size(); ++w)
-        if (w != s.a && w != s.b && encroaches(w, s)) encroaching.push_back(&sites[w]);
-    const boost::optional<FT> in_cell = traits_.construct_split_parameter_in_cells_2_object()(
-        encroaching, sites[s.a], sites[s.b], A, B, s.ta, s.tb, t);
-    if (!in_cell) ++report_.splits_outside_cells;
-    else if (*in_cell != t) ++report_.splits_moved, t = *in_cell;
+    if (keep_shell) {
+      ++report_.splits_on_small_angle_shells;
+    } else {
+      std::vector<const Site_2*> encroaching;
+      if (vetoed) encroaching.push_back(vetoed);
+      else
+        for (std::size_t w = 0; w < sites.size(); ++w)
+          if (w != s.a && w != s.b && encroaches(w, s)) encroaching.push_back(&sites[w]);
+      const boost::optional<FT> in_cell = traits_.construct_split_parameter_in_cells_2_object()(
+          encroaching, sites[s.a], sites[s.b], A, B, s.ta, s.tb, t);
+      if (!in_cell) ++report_.splits_outside_cells;
+      else if (*in_cell != t) ++report_.splits_moved, t = *in_cell;
+    }
     split_at(i, t);
     ++report_.segment_splits;
   }

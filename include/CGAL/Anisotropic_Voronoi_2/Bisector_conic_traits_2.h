@@ -426,8 +426,10 @@ private:
     for (const auto& r : roots) {
       Algebraic_x x = r.first;
       // (a bracket too wide for the branches is narrowed with the exact resultant first:
-      // cheaper than the exact comparison, which it mostly spares)
+      // cheaper than the exact comparison, which it mostly spares; not when the arcs'
+      // branches are apart over it, as at a common point of two other branches)
       if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x))) {
+        if (internal::bisector_conic::compare_y_filtered(c1.y(), c2.y(), x)) continue;
         x = internal::bisector_conic::narrowed(x);
         if (!(r.second == 1 && unique_pair_overlaps(c1.y(), c2.y(), x)) &&
             cmp_y(c1.y(), c2.y(), x) != EQUAL)

@@ -6,6 +6,8 @@
 
 #include <CGAL/Anisotropic_Voronoi_2/internal/bisector_conic/Algebraic_x.h>
 
+#include <boost/optional.hpp>
+
 #include <memory>
 
 namespace CGAL {
@@ -91,16 +93,22 @@ inline Sign sign_sqrt(const Polynomial_1& a, const Polynomial_1& b, const Polyno
   return sa * sign_at(a * a - b * b * w, x);
 }
 
+/// The sign of y1(x) - y2(x) when their enclosures over x's interval are disjoint, else none.
+inline boost::optional<Comparison_result> compare_y_filtered(const Y_formula& y1, const Y_formula& y2,
+                                                             const Algebraic_x& x) {
+  if (Bisector_conic_filter::exact_only()) return boost::none;
+  const Upward_rounding upward; // once for both enclosures
+  const Interval i1 = y1(x.interval), i2 = y2(x.interval);
+  if (i1.sup() < i2.inf()) return SMALLER;
+  if (i1.inf() > i2.sup()) return LARGER;
+  return boost::none;
+}
+
 /// Exact sign of y1(x) - y2(x); both must be defined at x. Interval first.
 inline Comparison_result compare_y(const Y_formula& y1, const Y_formula& y2, const Algebraic_x& x) {
   if (y1.same_as(y2)) return EQUAL;
   if (y1.is_constant() && y2.is_constant()) return CGAL::compare(y1.constant(), y2.constant());
-  if (!Bisector_conic_filter::exact_only()) {
-    const Upward_rounding upward; // once for both enclosures
-    const Interval i1 = y1(x.interval), i2 = y2(x.interval);
-    if (i1.sup() < i2.inf()) return SMALLER;
-    if (i1.inf() > i2.sup()) return LARGER;
-  }
+  if (const auto r = compare_y_filtered(y1, y2, x)) return *r;
   Bisector_conic_filter::count_failure();
   Polynomial_1 u1, v1, w1, u2, v2, w2;
   int s1, s2;
