@@ -820,6 +820,65 @@ std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
   return r;
 }
 
+// tight_interval() encloses a point tightly even when its cheap box is wide, as a Voronoi
+// vertex's can be (a bracket certified from a resultant's interval coefficients, and a steep
+// branch over it; the mesher rounds such a vertex to a site): on the crossings of random
+// conics, rebuilt with a bracket 1/16 of the distance to the nearest other root wide, the
+// tight box holds the exact point, is 2^-40 wide (relative) in x and narrow in y.
+TEST(BisectorConicBackend, TightIntervalEnclosesAWidelyBracketedPointTightly) {
+  namespace B = AV::internal::bisector_conic;
+  const AV::Bisector_conic_backend<K> backend;
+  std::mt19937 rng(29);
+  std::uniform_int_distribution<int> D(-1000, 1000);
+  int points = 0, wide = 0, tight_y = 0;
+  for (int k = 0; k < 400 && points < 150; ++k) {
+    std::array<Z, 6> a, b;
+    for (Z& z : a) z = Z(D(rng));
+    for (Z& z : b) z = Z(D(rng));
+    a[2] = Z(D(rng) | 1);
+    b[2] = Z(D(rng) | 1);
+    const auto f = std::make_shared<const Conic>(a), g = std::make_shared<const Conic>(b);
+    const B::Polynomial_1 p = B::resultant_y(*f, *g);
+    if (p.degree() < 1) continue;
+    std::vector<std::pair<B::Algebraic_real, int>> z;
+    B::Algebraic_kernel::Solve_1()(p, std::back_inserter(z));
+    std::vector<double> roots;
+    for (const auto& r : z) {
+      const B::Interval e = B::Algebraic_x(r.first).interval;
+      roots.push_back(0.5 * e.inf() + 0.5 * e.sup());
+    }
+    for (const Arc& u : arcs_of(in_box(f, -4, -4, 4, 4)))
+      for (const Arc& v : arcs_of(in_box(g, -4, -4, 4, 4)))
+        for (const auto& x : intersections(u, v)) {
+          const Crossing* c = boost::get<Crossing>(&x);
+          if (!c || c->first.x().rational || c->second != 1) continue;
+          const Point& q = c->first;
+          const double r = 0.5 * q.x_interval().inf() + 0.5 * q.x_interval().sup();
+          double gap = 1;
+          for (double o : roots)
+            if (std::abs(o - r) > 1e-9 * (1 + std::abs(r))) gap = std::min(gap, std::abs(o - r));
+          const double lo = r - gap / 16, hi = r + gap / 16;
+          const CGAL::Sign s = CGAL::sign(B::evaluate(p, Q(lo)));
+          if (s == CGAL::ZERO || CGAL::sign(B::evaluate(p, Q(hi))) != -s) continue;
+          const Point w(B::Algebraic_x(f, g, lo, hi, s), q.y());
+          const auto t = backend.tight_interval(w), cheap = backend.to_interval(w);
+          ++points;
+          EXPECT_EQ(B::compare(q.x(), Q(t[0].inf())), CGAL::LARGER) << "k " << k;
+          EXPECT_EQ(B::compare(q.x(), Q(t[0].sup())), CGAL::SMALLER) << "k " << k;
+          EXPECT_NE(B::compare_y(q.y(), B::Y_formula(Q(t[1].inf())), q.x()), CGAL::SMALLER) << "k " << k;
+          EXPECT_NE(B::compare_y(q.y(), B::Y_formula(Q(t[1].sup())), q.x()), CGAL::LARGER) << "k " << k;
+          const double wx = t[0].sup() - t[0].inf();
+          EXPECT_LE(wx, std::ldexp(std::abs(r), -40) + std::ldexp(1.0, -62)) << "k " << k;
+          if (cheap[0].sup() - cheap[0].inf() > 1e6 * wx) ++wide;
+          const double y = 0.5 * t[1].inf() + 0.5 * t[1].sup();
+          if (t[1].sup() - t[1].inf() <= 1e-9 * (1 + std::abs(y))) ++tight_y;
+        }
+  }
+  EXPECT_GT(points, 100);
+  EXPECT_EQ(wide, points); // (the cheap boxes are those of the wide brackets)
+  EXPECT_GT(tight_y, points * 9 / 10);
+}
+
 // The interval test that most lines fail (they keep one sign along the arc) agrees with the
 // exact path: on the bisector arcs of random sites, for the wedge lines of each pair (with the
 // enclosures of the wedge's rational forms, of which the lines are positive multiples), lines

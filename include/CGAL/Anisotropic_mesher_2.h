@@ -553,7 +553,7 @@ private:
         else violator = true;
       }
       if (!violator) return;
-      found.push_back(violator_at(diagram_->backend().to_interval(v->point()), o, false));
+      found.push_back(violator_at(diagram_->backend().to_interval(v->point()), o, v));
     });
     if (found.empty()) scan_arcs(found);
     // The scan's order, by owners: the order of the diagram's vertices and arcs depends on
@@ -569,17 +569,25 @@ private:
     violators_.assign(found.begin(), found.end());
   }
 
-  // A violator in `box` (around a Voronoi vertex, or a point of an arc) owned by o, its keys
-  // measured from the first owner.
-  Violator violator_at(std::array<Interval_nt<>, 2> box, std::vector<std::size_t> o, bool on_arc) const {
+  // A violator in `box` (around the Voronoi vertex v, or else a point of an arc) owned by o,
+  // its keys measured from the first owner. A vertex's box wide beside its distance to the
+  // owners is made tight (on a steep arc its centre may lie in a fourth site's cell, and the
+  // violator would be taken for stale at every scan), then Newton's point is taken in it.
+  Violator violator_at(std::array<Interval_nt<>, 2> box, std::vector<std::size_t> o,
+                       boost::optional<Vertex> v = boost::none) const {
     const std::size_t w = o.front();
     double dx, dy;
     auto offset = [&] {
       dx = CGAL::to_double(point(w).x()) - box[0].inf(), dy = CGAL::to_double(point(w).y()) - box[1].inf();
     };
+    auto wide = [&] {
+      offset();
+      return (std::max)(box[0].sup() - box[0].inf(), box[1].sup() - box[1].inf()) >
+             std::ldexp(std::sqrt(dx * dx + dy * dy), -20);
+    };
     offset();
-    if (!on_arc && (std::max)(box[0].sup() - box[0].inf(), box[1].sup() - box[1].inf()) >
-                       std::ldexp(std::sqrt(dx * dx + dy * dy), -20)) {
+    if (v && wide()) box = diagram_->backend().tight_interval((*v)->point());
+    if (v && wide()) {
       const auto& s = diagram_->sites();
       box = traits_.approximate_voronoi_vertex_2_object()(box, s[o[0]], s[o[1]], s[o[2]]);
       offset();
@@ -588,7 +596,7 @@ private:
     const double key = CGAL::to_double(M.m11()) * dx * dx + 2 * CGAL::to_double(M.m12()) * dx * dy +
                        CGAL::to_double(M.m22()) * dy * dy;
     std::sort(o.begin(), o.end());
-    return {box, std::move(o), dx * dx + dy * dy, key, on_arc};
+    return {box, std::move(o), dx * dx + dy * dy, key, !v};
   }
 
   // Wedge violators on the Voronoi arcs in Omega (Section 9), looked for when no Voronoi vertex
@@ -611,7 +619,7 @@ private:
         if (depth <= 0 && depth < deepest && domain_.side(Point_2(FT(q.first), FT(q.second))) != ON_UNBOUNDED_SIDE)
           deepest = depth, at = q;
       }
-      if (at) found.push_back(violator_at({{Interval_nt<>(at->first), Interval_nt<>(at->second)}}, o, true));
+      if (at) found.push_back(violator_at({{Interval_nt<>(at->first), Interval_nt<>(at->second)}}, o));
     }
   }
 

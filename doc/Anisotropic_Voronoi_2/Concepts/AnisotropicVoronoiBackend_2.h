@@ -125,6 +125,14 @@ affects speed.
 std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const;
 
 /*!
+The same, tight (the models: to a relative \f$ 2^{-40} \f$ or better), for a point that is
+to be rounded to a site, such as a Voronoi vertex the mesher inserts: a box that is
+certified but wide on a steep arc has its centre in another site's cell. May cost more than
+`to_interval()`.
+*/
+std::array<Interval_nt<>, 2> tight_interval(const Point_2& p) const;
+
+/*!
 The four sides of `b` as \f$ x \f$-monotone curves, each with the side of it where the box
 lies: `ON_POSITIVE_SIDE` if the box is above a horizontal side or to the left of a vertical
 one, `ON_NEGATIVE_SIDE` otherwise (the convention of `Construct_projected_boundary_2` in

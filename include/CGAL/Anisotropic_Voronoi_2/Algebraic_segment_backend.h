@@ -75,10 +75,16 @@ public:
 
   /// Intervals certified to contain the coordinates of p (from approximations to 2^-32: they
   /// feed filters, where tighter costs more than it saves).
-  std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const {
+  std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const { return to_interval(p, 32); }
+
+  /// The same to 2^-64, for a point to round.
+  std::array<Interval_nt<>, 2> tight_interval(const Point_2& p) const { return to_interval(p, 64); }
+
+private:
+  std::array<Interval_nt<>, 2> to_interval(const Point_2& p, int bits) const {
     const auto& kernel = Arr_traits::CKvA_2::instance().kernel();
-    const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), 32);
-    const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), 32);
+    const std::pair<Bound, Bound> x = kernel.approximate_absolute_x_2_object()(p.xy(), bits);
+    const std::pair<Bound, Bound> y = kernel.approximate_absolute_y_2_object()(p.xy(), bits);
     // Through Gmpq, whose to_interval() rounds outwards: CORE's (Expr::doubleInterval) can
     // return the nearest double alone, which misses 3/40, and a box that misses its point
     // misleads every filter that uses it.
@@ -89,6 +95,7 @@ public:
     return {{hull(x), hull(y)}};
   }
 
+public:
   /// The four sides of the box, each with the side of it where the box lies
   /// (ON_POSITIVE_SIDE: above a horizontal side, left of a vertical one).
   std::vector<std::pair<X_monotone_curve_2, Oriented_side>> box_sides(const Box_2& b) const {

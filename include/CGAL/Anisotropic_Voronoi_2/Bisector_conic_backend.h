@@ -60,6 +60,19 @@ public:
     return {{p.x_interval(), p.y_interval()}};
   }
 
+  /// The same, as tight as doubles allow, for a point to round (not for filters: it costs
+  /// bisections). A Voronoi vertex's bracket, certified from a resultant's interval
+  /// coefficients, can be 1e-9 wide, and on a steep branch its y then spans 1e-5: narrowed
+  /// on the exact resultant first, then, if that stops short, from the exact root.
+  std::array<Interval_nt<>, 2> tight_interval(const Point_2& p) const {
+    if (p.x().rational) return to_interval(p);
+    internal::bisector_conic::Algebraic_x x = internal::bisector_conic::narrowed(p.x());
+    const double w = x.interval.sup() - x.interval.inf();
+    if (w > std::ldexp(std::abs(x.interval.inf()), -40) + std::ldexp(1.0, -62))
+      x.interval = internal::bisector_conic::Algebraic_x(x.exact()).interval;
+    return {{x.interval, p.y()(x.interval)}};
+  }
+
   /// The four sides of the box, each with the side of it where the box lies
   /// (ON_POSITIVE_SIDE: above a horizontal side, left of a vertical one).
   std::vector<std::pair<X_monotone_curve_2, Oriented_side>> box_sides(const Box_2& b) const {

@@ -123,6 +123,9 @@ public:
     return {{Interval_nt<>(CGAL::to_interval(p.x())), Interval_nt<>(CGAL::to_interval(p.y()))}};
   }
 
+  /// The same (CORE's intervals are as tight as doubles allow already).
+  std::array<Interval_nt<>, 2> tight_interval(const Point_2& p) const { return to_interval(p); }
+
   /// The four sides of the box, each with the side of it where the box lies
   /// (ON_POSITIVE_SIDE: above a horizontal side, left of a vertical one).
   std::vector<std::pair<X_monotone_curve_2, Oriented_side>> box_sides(const Box_2& b) const {
