@@ -824,19 +824,26 @@ std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
 // vertex's can be (a bracket certified from a resultant's interval coefficients, and a steep
 // branch over it; the mesher rounds such a vertex to a site): on the crossings of random
 // conics, rebuilt with a bracket 1/16 of the distance to the nearest other root wide, the
-// tight box holds the exact point, is 2^-40 wide (relative) in x and narrow in y.
+// tight box holds the exact point, is 2^-40 wide (relative) in x and narrow in y. Half the
+// pairs cross in pairs of points 1e-7 apart (g = f + 10^14 L^2 - 1 for a line L), where the
+// resultant is too flat for intervals to narrow the bracket that far.
 TEST(BisectorConicBackend, TightIntervalEnclosesAWidelyBracketedPointTightly) {
   namespace B = AV::internal::bisector_conic;
   const AV::Bisector_conic_backend<K> backend;
   std::mt19937 rng(29);
-  std::uniform_int_distribution<int> D(-1000, 1000);
-  int points = 0, wide = 0, tight_y = 0;
-  for (int k = 0; k < 400 && points < 150; ++k) {
+  std::uniform_int_distribution<int> D(-1000, 1000), d(-9, 9);
+  int points = 0, wide = 0, tight_y = 0, close = 0;
+  for (int k = 0; k < 400 && points < 300; ++k) {
     std::array<Z, 6> a, b;
     for (Z& z : a) z = Z(D(rng));
     for (Z& z : b) z = Z(D(rng));
     a[2] = Z(D(rng) | 1);
     b[2] = Z(D(rng) | 1);
+    if (k % 2) { // b = a + M (l0 x + l1 y + l2)^2 - 1
+      const Z l0(d(rng)), l1(d(rng) | 1), l2(d(rng)), M("100000000000000");
+      b = {{a[0] + M * l0 * l0, a[1] + M * 2 * l0 * l1, a[2] + M * l1 * l1, a[3] + M * 2 * l0 * l2,
+            a[4] + M * 2 * l1 * l2, a[5] + M * l2 * l2 - 1}};
+    }
     const auto f = std::make_shared<const Conic>(a), g = std::make_shared<const Conic>(b);
     const B::Polynomial_1 p = B::resultant_y(*f, *g);
     if (p.degree() < 1) continue;
@@ -863,6 +870,7 @@ TEST(BisectorConicBackend, TightIntervalEnclosesAWidelyBracketedPointTightly) {
           const Point w(B::Algebraic_x(f, g, lo, hi, s), q.y());
           const auto t = backend.tight_interval(w), cheap = backend.to_interval(w);
           ++points;
+          if (k % 2 && gap < 1e-6) ++close;
           EXPECT_EQ(B::compare(q.x(), Q(t[0].inf())), CGAL::LARGER) << "k " << k;
           EXPECT_EQ(B::compare(q.x(), Q(t[0].sup())), CGAL::SMALLER) << "k " << k;
           EXPECT_NE(B::compare_y(q.y(), B::Y_formula(Q(t[1].inf())), q.x()), CGAL::SMALLER) << "k " << k;
@@ -875,8 +883,24 @@ TEST(BisectorConicBackend, TightIntervalEnclosesAWidelyBracketedPointTightly) {
         }
   }
   EXPECT_GT(points, 100);
-  EXPECT_EQ(wide, points); // (the cheap boxes are those of the wide brackets)
+  EXPECT_GT(close, 20);
+  EXPECT_GT(wide, points / 3); // (the cheap boxes of the wide brackets that are not close)
   EXPECT_GT(tight_y, points * 9 / 10);
+  // A resultant too flat at its root for intervals: u (10^9 u^2 + 9), u = 3x - 1, has the one
+  // real root 1/3, where intervals cannot tell its sign closer than 1e-7; its exact root,
+  // made from the wide bracket (as the diagram's exact comparisons make it), has a wide
+  // isolating interval, in which a double enclosure stops at 1e-6 (as a Voronoi vertex of the
+  // cube-cylinder under polar1 did): exact bisection goes on.
+  typedef B::Polynomial_1 P;
+  const P u(Z(-1), Z(3));
+  const auto flat = std::make_shared<const P>(u * (P(Z(1000000000)) * u * u + P(Z(9))));
+  const B::Algebraic_x x(flat, 0.3, 0.4, CGAL::sign(B::evaluate(*flat, Q(3, 10))));
+  EXPECT_GT(B::narrowed(x).interval.sup() - B::narrowed(x).interval.inf(), 1e-9);
+  x.exact();
+  const auto t = backend.tight_interval(Point(x, B::Y_formula(Q(0))));
+  EXPECT_LT(Q(t[0].inf()), Q(1, 3));
+  EXPECT_GT(Q(t[0].sup()), Q(1, 3));
+  EXPECT_LE(t[0].sup() - t[0].inf(), std::ldexp(1.0 / 3, -40));
 }
 
 // The interval test that most lines fail (they keep one sign along the arc) agrees with the

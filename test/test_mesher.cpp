@@ -871,6 +871,9 @@ TEST_P(BundledDomains, ValidMeshMeetingTheBounds) {
   mesher.refine_mesh();
   EXPECT_FALSE(mesher.report().budget_exhausted);
   EXPECT_FALSE(mesher.report().unresolved);
+  // The violators each insertion brings are queued: the whole diagram is scanned only when
+  // the queue runs dry (at the start, and to find that none is left).
+  EXPECT_LE(mesher.report().scans, 3u) << mesher.report().sites << " sites";
   const Mesh m = mesher.mesh();
   expect_valid_triangulation(m, X, domain_area(X));
   std::set<std::array<std::size_t, 3>> forced;

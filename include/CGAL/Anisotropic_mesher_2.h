@@ -47,8 +47,8 @@ struct Largest_violator_first {
   bool operator()(double key_a, double key_b) const { return key_a > key_b; }
 };
 
-/// Violators in the order of the scan of the diagram, which lists them by their owners (the
-/// sorted indices of the sites around them, compared lexicographically).
+/// Violators by their owners (the sorted indices of the sites around them, compared
+/// lexicographically), the order in which a scan of the diagram lists them: all keys tie.
 struct Violators_in_scan_order {
   bool operator()(double, double) const { return false; }
 };
@@ -115,6 +115,7 @@ public:
     std::size_t splits_outside_cells = 0;  ///< no point of the cell found: split at the midpoint
     std::size_t splits_on_small_angle_shells = 0; ///< kept on a shell around a warned input angle
     std::size_t stale_violators = 0;       ///< gone by the time they were treated
+    std::size_t scans = 0;                 ///< scans of the whole diagram for violators
     std::size_t rounding_failures = 0;     ///< coarse rounding left the vertex's cells
     bool budget_exhausted = false;         ///< stopped by max_sites
     bool unresolved = false;               ///< violators remained that could not be treated
@@ -229,7 +230,7 @@ public:
     }
     for (;;) { // face level
       if (violators_.empty()) {
-        if (scanned_without_progress_) { // the last batch changed nothing: stop, and say so
+        if (scanned_without_progress_) { // nothing treated since the last scan: stop, and say so
           report_.unresolved = true;
           return done_ = true, false;
         }
@@ -237,8 +238,8 @@ public:
         if (violators_.empty()) return done_ = true, false;
         scanned_without_progress_ = true;
       }
-      const Violator v = violators_.front();
-      violators_.pop_front();
+      const Violator v = *violators_.begin();
+      violators_.erase(violators_.begin());
       if (treat(v)) return scanned_without_progress_ = false, true;
     }
   }
@@ -481,7 +482,26 @@ private:
     for (std::size_t j = 0; j < subs_.size(); ++j)
       if (subs_[j].alive && subs_[j].a != i && subs_[j].b != i && encroaches(i, subs_[j]))
         encroached_.push_back(j);
+    if (report_.scans > 0) queue_violators_around(i);
     return i;
+  }
+
+  // The Voronoi vertices that site i brings are those on the boundary of its face (a new
+  // site has one, and the other vertices keep their owners and points): their violators join
+  // the queue, so that a scan of the whole diagram is needed only when the queue runs dry.
+  void queue_violators_around(std::size_t i) {
+    std::vector<Violator> found;
+    auto ccb = [&](auto c) {
+      const auto start = c;
+      do
+        if (diagram_->is_voronoi_vertex(c->target()) && domain_side(c->target()->point()) != ON_UNBOUNDED_SIDE)
+          examine(c->target(), diagram_->owners_around(c->target()), found, false);
+      while (++c != start);
+    };
+    const typename Diagram::Face_const_handle f = diagram_->face_of(i);
+    if (!f->is_unbounded()) ccb(f->outer_ccb());
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) ccb(*h);
+    violators_.insert(found.begin(), found.end());
   }
 
   // Treats a violator: false when it is stale or cannot be inserted.
@@ -540,33 +560,32 @@ private:
     return r;
   }
 
-  // Finds the violators of the current diagram, in the policy's order.
+  // Finds the violators of the whole diagram (and the triangles the input forces).
   void scan() {
+    ++report_.scans;
     std::vector<Violator> found;
     report_.forced_triangles.clear();
-    for_each_voronoi_vertex_in_domain([&](Vertex v, const std::vector<std::size_t>& o) {
-      bool violator = !diagram_->is_wedged(v);
-      for (const Triangle& t : fan(o)) {
-        const Mesh_2::Face_badness b = badness(t);
-        if (b == Mesh_2::NOT_BAD) continue;
-        if (b == Mesh_2::BAD && forced_by_input(t)) report_.forced_triangles.push_back(t);
-        else violator = true;
-      }
-      if (!violator) return;
-      found.push_back(violator_at(diagram_->backend().to_interval(v->point()), o, v));
-    });
+    for_each_voronoi_vertex_in_domain(
+        [&](Vertex v, const std::vector<std::size_t>& o) { examine(v, o, found, true); });
     if (found.empty()) scan_arcs(found);
-    // The scan's order, by owners: the order of the diagram's vertices and arcs depends on
-    // the addresses its insertions met (so on what the process allocated before), and the
-    // policy's ties would too.
-    std::sort(found.begin(), found.end(), [](const Violator& a, const Violator& b) {
-      if (a.owners != b.owners) return a.owners < b.owners;
-      if (a.box[0].inf() != b.box[0].inf()) return a.box[0].inf() < b.box[0].inf();
-      return a.box[1].inf() < b.box[1].inf();
-    });
-    std::stable_sort(found.begin(), found.end(),
-                     [](const Violator& a, const Violator& b) { return Policy()(a.key, b.key); });
-    violators_.assign(found.begin(), found.end());
+    violators_.insert(found.begin(), found.end());
+  }
+
+  // Adds the Voronoi vertex v, of owners o (counterclockwise), to `found` if it is a violator:
+  // not wedged, or a triangle of its fan is bad and not forced by the input (those are
+  // recorded in the report when `record_forced`).
+  void examine(Vertex v, const std::vector<std::size_t>& o, std::vector<Violator>& found, bool record_forced) {
+    bool violator = !diagram_->is_wedged(v);
+    for (const Triangle& t : fan(o)) {
+      const Mesh_2::Face_badness b = badness(t);
+      if (b == Mesh_2::NOT_BAD) continue;
+      if (b == Mesh_2::BAD && forced_by_input(t)) {
+        if (record_forced) report_.forced_triangles.push_back(t);
+      } else {
+        violator = true;
+      }
+    }
+    if (violator) found.push_back(violator_at(diagram_->backend().to_interval(v->point()), o, v));
   }
 
   // A violator in `box` (around the Voronoi vertex v, or else a point of an arc) owned by o,
@@ -788,7 +807,19 @@ private:
   std::vector<std::size_t> segments_at_; // input segments at each input vertex
   std::vector<bool> small_input_angle_at_; // an input vertex with an input-angle warning
   std::deque<std::size_t> encroached_;
-  std::deque<Violator> violators_;
+  // The policy's order; ties by owners, then by the box: the order of the diagram's vertices
+  // and arcs depends on the addresses its insertions met (so on what the process allocated
+  // before), and the policy's ties would too. (One entry per vertex, however often queued.)
+  struct Violator_order {
+    bool operator()(const Violator& a, const Violator& b) const {
+      if (Policy()(a.key, b.key)) return true;
+      if (Policy()(b.key, a.key)) return false;
+      if (a.owners != b.owners) return a.owners < b.owners;
+      if (a.box[0].inf() != b.box[0].inf()) return a.box[0].inf() < b.box[0].inf();
+      return a.box[1].inf() < b.box[1].inf();
+    }
+  };
+  std::set<Violator, Violator_order> violators_;
   std::map<Triangle, Mesh_2::Face_badness> badness_; // of the triangles judged so far
   bool done_ = false, scanned_without_progress_ = false;
   Report report_;

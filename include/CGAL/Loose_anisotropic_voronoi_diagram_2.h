@@ -183,6 +183,10 @@ public:
     return Base::visit(obj, [this](auto h) { return this->owners(h); });
   }
 
+  /// Right after insert() returned i, the face it gave site i: the site's whole cell (a new
+  /// site has one face). Later, a face at or beside the site, where locating near it starts.
+  Face_const_handle face_of(std::size_t i) const { return observer_.anchor.at(i); }
+
 protected:
   // From the site's anchor (orphans() asks for every site: a walk from the box's side would
   // cross half the diagram each time); by the base's point location for a site without one

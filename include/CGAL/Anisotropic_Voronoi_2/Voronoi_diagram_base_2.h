@@ -150,14 +150,19 @@ public:
     return !has_owner(e->face()) || !has_owner(e->twin()->face());
   }
 
-  /// Voronoi vertices: vertices strictly inside the box around which three or more sites own
-  /// faces (found once until the diagram changes: the wedge report and the dual ask too).
+  /// Is v a Voronoi vertex: strictly inside the box, with three or more sites owning faces
+  /// around it?
+  bool is_voronoi_vertex(Vertex_const_handle v) const {
+    return owners(v).size() >= 3 && !on_box_boundary(v);
+  }
+
+  /// The Voronoi vertices (found once until the diagram changes: the wedge report and the
+  /// dual ask too).
   std::vector<Vertex_const_handle> voronoi_vertices() const {
     if (!voronoi_vertices_) {
       voronoi_vertices_.emplace();
       for (auto v = arr_->vertices_begin(); v != arr_->vertices_end(); ++v)
-        if (owners(Vertex_const_handle(v)).size() >= 3 && !on_box_boundary(Vertex_const_handle(v)))
-          voronoi_vertices_->push_back(v);
+        if (is_voronoi_vertex(v)) voronoi_vertices_->push_back(v);
     }
     return *voronoi_vertices_;
   }
