@@ -394,7 +394,7 @@ Field shock(double h) {
 // gives a multiple of it. Where M does not turn along that axis (a constant field, one that
 // varies across the axis only, one whose sizes change along it), without a size bound or with
 // no look-ahead, it is M's own.
-TEST(RefinementTraits, LookAheadIntersectsMTurnedAlongItsLongAxis) {
+TEST(RefinementTraits, LookAheadFollowsMTurnedAlongItsLongAxisAtMostTwiceAsFine) {
   const Field turning = shock(0.1);
   const Traits plain(turning, false), normalised(turning);
   const Point p(FT(1, 2), FT(5, 16)); // near the tip of the shock
@@ -424,22 +424,27 @@ TEST(RefinementTraits, LookAheadIntersectsMTurnedAlongItsLongAxis) {
           for (int l = 0; l < 2; ++l) r[i][j] += q[i][k] * m[k][l] * q[j][l];
     bound.push_back({{r[0][0], r[0][1], r[1][1]}});
   }
-  // The rounding of diagram_metric() (20 significant bits per entry) bounds how far the
-  // metrics compared here may differ in a direction: relative 1e-4 for these aspect ratios.
+  // The intersection of the three, brought back towards M until it is at most twice as fine
+  // as M: D lies between M and 4 M (as quadratic forms), reaches 4 M in one direction, and
+  // that is where the turned metrics exceed M most. The rounding of diagram_metric() (20
+  // significant bits per entry) bounds how far the metrics compared here may differ in a
+  // direction: relative 1e-4 for these aspect ratios.
   auto length = [](const std::array<double, 3>& A, double x, double y) { return A[0] * x * x + 2 * A[1] * x * y + A[2] * y * y; };
   const std::array<double, 3> d_entries{{CGAL::to_double(D.m11()), CGAL::to_double(D.m12()), CGAL::to_double(D.m22())}};
-  double tightest = HUGE_VAL, widest = 0;
+  double widest = 0, widest_turned = 0;
+  int at = 0, at_turned = 0;
   for (int i = 0; i < 720; ++i) {
     const double x = std::cos(i * M_PI / 720), y = std::sin(i * M_PI / 720);
     const double d = length(d_entries, x, y), m = length(bound[0], x, y);
     const double larger = (std::max)({m, length(bound[1], x, y), length(bound[2], x, y)});
-    ASSERT_GE(d, larger * (1 - 1e-4)) << "direction " << i;
-    ASSERT_LE(d, (m + length(bound[1], x, y) + length(bound[2], x, y)) * (1 + 1e-4)) << "direction " << i;
-    tightest = (std::min)(tightest, d / larger);
-    widest = (std::max)(widest, d / m);
+    ASSERT_GE(d, m * (1 - 1e-4)) << "direction " << i;
+    ASSERT_LE(d, 4 * m * (1 + 1e-4)) << "direction " << i;
+    if (d / m > widest) widest = d / m, at = i;
+    if (larger / m > widest_turned) widest_turned = larger / m, at_turned = i;
   }
-  EXPECT_LT(tightest, 1 + 1e-3);
-  EXPECT_GT(widest, 1.2) << "the premise: M turns along its long axis here";
+  EXPECT_GT(widest_turned, 4.5) << "the premise: M turns along its long axis here, far";
+  EXPECT_GT(widest, 4 * (1 - 1e-3));
+  EXPECT_LE((std::min)(std::abs(at - at_turned), 720 - std::abs(at - at_turned)), 40); // (10 degrees)
   const Metric Dn = normalised.diagram_metric(p, M, R);
   const double scale = CGAL::to_double(Dn.m11()) / CGAL::to_double(D.m11());
   EXPECT_NEAR(CGAL::to_double(Dn.m12()), scale * CGAL::to_double(D.m12()), 1e-5 * std::abs(CGAL::to_double(Dn.m11())));

@@ -82,7 +82,8 @@ public:
    * times over. Only the turn is taken from the field there, not its sizes: where M shrinks or
    * stretches along the axis the size bound already refines, and intersecting with those
    * metrics themselves would make the sites' cells needlessly small (twice the triangles on a
-   * background mesh of the tests). Computed in double and converted exactly (the diagram needs
+   * background mesh of the tests). The intersection is then brought back towards M until it is
+   * at most twice as fine as M in any direction (below). Computed in double and converted exactly (the diagram needs
    * only a fixed positive definite metric per site); M itself where the field throws or does
    * not turn (a constant field, `linear`), or without a size bound or look-ahead.
    */
@@ -109,6 +110,17 @@ public:
                                        s * s * A[0] + 2 * c * s * A[1] + c * c * A[2]}});
       } catch (const Anisotropic_Voronoi_2::Error&) {} // no metric there, or outside the field
     }
+    // At most twice as fine as M in any direction: D := A + s (D - A), which keeps D >= A,
+    // with s such that the largest eigenvalue of A^-1 D is 4. A site keeps its metric for
+    // good, and the sites that later crowd around it (small spacing, little look-ahead)
+    // measure with M itself; much finer than theirs, its cell and theirs agree on no good
+    // triangle and refinement piles sites up around it (polar1 on the cube-cylinder, where the
+    // intersection is 9 times finer across: 61,757 triangles down to 0.12 degrees, 16,121
+    // meeting both bounds with this).
+    const double detA = A[0] * A[2] - A[1] * A[1], trace = A[0] * D[2] + A[2] * D[0] - 2 * A[1] * D[1];
+    const double lmax = (trace + std::sqrt((std::max)(0.0, trace * trace - 4 * detA * (D[0] * D[2] - D[1] * D[1])))) / (2 * detA);
+    if (lmax > 4)
+      for (int k = 0; k < 3; ++k) D[k] = A[k] + 3 / (lmax - 1) * (D[k] - A[k]);
     if (D == A || !I::is_metric(D) || !(FT(D[0]) * FT(D[2]) > FT(D[1]) * FT(D[1]))) return diagram_metric(M);
     return diagram_metric(Metric_2(FT(D[0]), FT(D[1]), FT(D[2])));
   }
