@@ -83,9 +83,10 @@ public:
    * stretches along the axis the size bound already refines, and intersecting with those
    * metrics themselves would make the sites' cells needlessly small (twice the triangles on a
    * background mesh of the tests). The intersection is then brought back towards M until it is
-   * at most twice as fine as M in any direction (below). Computed in double and converted exactly (the diagram needs
-   * only a fixed positive definite metric per site); M itself where the field throws or does
-   * not turn (a constant field, `linear`), or without a size bound or look-ahead.
+   * at most twice as fine as M in any direction (below). Computed in double and converted
+   * exactly (the diagram needs only a fixed positive definite metric per site); M itself where
+   * the field throws or does not turn (a constant field, `linear`), or without a size bound or
+   * look-ahead.
    */
   Metric_2 diagram_metric(const Point_2& p, const Metric_2& M, double R) const {
     namespace I = Anisotropic_Voronoi_2::internal;
@@ -111,14 +112,15 @@ public:
       } catch (const Anisotropic_Voronoi_2::Error&) {} // no metric there, or outside the field
     }
     // At most twice as fine as M in any direction: D := A + s (D - A), which keeps D >= A,
-    // with s such that the largest eigenvalue of A^-1 D is 4. A site keeps its metric for
+    // with s such that the largest eigenvalue of A^-1 D is 4 (the eigenvalues are the roots
+    // of det(D - l A) = det A l^2 - t l + det D). A site keeps its metric for
     // good, and the sites that later crowd around it (small spacing, little look-ahead)
     // measure with M itself; much finer than theirs, its cell and theirs agree on no good
     // triangle and refinement piles sites up around it (polar1 on the cube-cylinder, where the
     // intersection is 9 times finer across: 61,757 triangles down to 0.12 degrees, 16,121
     // meeting both bounds with this).
-    const double detA = A[0] * A[2] - A[1] * A[1], trace = A[0] * D[2] + A[2] * D[0] - 2 * A[1] * D[1];
-    const double lmax = (trace + std::sqrt((std::max)(0.0, trace * trace - 4 * detA * (D[0] * D[2] - D[1] * D[1])))) / (2 * detA);
+    const double detA = A[0] * A[2] - A[1] * A[1], t = A[0] * D[2] + A[2] * D[0] - 2 * A[1] * D[1];
+    const double lmax = (t + std::sqrt((std::max)(0.0, t * t - 4 * detA * (D[0] * D[2] - D[1] * D[1])))) / (2 * detA);
     if (lmax > 4)
       for (int k = 0; k < 3; ++k) D[k] = A[k] + 3 / (lmax - 1) * (D[k] - A[k]);
     if (D == A || !I::is_metric(D) || !(FT(D[0]) * FT(D[2]) > FT(D[1]) * FT(D[1]))) return diagram_metric(M);
