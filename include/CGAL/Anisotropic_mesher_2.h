@@ -494,8 +494,8 @@ private:
     auto ccb = [&](auto c) {
       const auto start = c;
       do
-        if (diagram_->is_voronoi_vertex(c->target()) && domain_side(c->target()->point()) != ON_UNBOUNDED_SIDE)
-          examine(c->target(), diagram_->owners_around(c->target()), found, false);
+        if (diagram_->is_voronoi_vertex(c->target()))
+          if_in_domain(c->target(), [&](Vertex v, const std::vector<std::size_t>& o) { examine(v, o, found, false); });
       while (++c != start);
     };
     const typename Diagram::Face_const_handle f = diagram_->face_of(i);
@@ -549,8 +549,13 @@ private:
   // Omega.
   template <class F>
   void for_each_voronoi_vertex_in_domain(F f) const {
-    for (Vertex v : diagram_->voronoi_vertices())
-      if (domain_side(v->point()) != ON_UNBOUNDED_SIDE) f(v, diagram_->owners_around(v));
+    for (Vertex v : diagram_->voronoi_vertices()) if_in_domain(v, f);
+  }
+
+  // Calls f(v, its owners counterclockwise) if the Voronoi vertex v is in the closure of Omega.
+  template <class F>
+  void if_in_domain(Vertex v, F f) const {
+    if (domain_side(v->point()) != ON_UNBOUNDED_SIDE) f(v, diagram_->owners_around(v));
   }
 
   // The dual triangles of a Voronoi vertex: a fan over its owners.

@@ -121,8 +121,9 @@ public:
     // meeting both bounds with this).
     const double detA = A[0] * A[2] - A[1] * A[1], t = A[0] * D[2] + A[2] * D[0] - 2 * A[1] * D[1];
     const double lmax = (t + std::sqrt((std::max)(0.0, t * t - 4 * detA * (D[0] * D[2] - D[1] * D[1])))) / (2 * detA);
-    if (lmax > 4)
-      for (int k = 0; k < 3; ++k) D[k] = A[k] + 3 / (lmax - 1) * (D[k] - A[k]);
+    const double finest = 4; // (twice as fine in lengths: the form's eigenvalue squares it)
+    if (lmax > finest)
+      for (int k = 0; k < 3; ++k) D[k] = A[k] + (finest - 1) / (lmax - 1) * (D[k] - A[k]);
     if (D == A || !I::is_metric(D) || !(FT(D[0]) * FT(D[2]) > FT(D[1]) * FT(D[1]))) return diagram_metric(M);
     return diagram_metric(Metric_2(FT(D[0]), FT(D[1]), FT(D[2])));
   }

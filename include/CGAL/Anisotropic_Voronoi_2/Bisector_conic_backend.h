@@ -60,24 +60,13 @@ public:
     return {{p.x_interval(), p.y_interval()}};
   }
 
-  /// The same, x to a relative 2^-40, for a point to round (not for filters: it costs
-  /// bisections). A Voronoi vertex's bracket, certified from a resultant's interval
-  /// coefficients, can be 1e-6 wide, and on a steep branch its y then spans 1e-3: narrowed
-  /// on the exact resultant in intervals first, then, where these cannot tell the signs (a
-  /// flat resultant), by exact bisection of the root.
+  /// The same, x to a relative 2^-40 (internal::bisector_conic::tightened()), for a point to
+  /// round: a Voronoi vertex's bracket, certified from a resultant's interval coefficients,
+  /// can be 1e-6 wide, and on a steep branch its y then spans 1e-3.
   std::array<Interval_nt<>, 2> tight_interval(const Point_2& p) const {
     if (p.x().rational) return to_interval(p);
-    internal::bisector_conic::Algebraic_x x = internal::bisector_conic::narrowed(p.x());
-    const double w = x.interval.sup() - x.interval.inf();
-    if (w > std::ldexp(std::abs(x.interval.inf()), -40) + std::ldexp(1.0, -62)) {
-      const auto& a = p.x().exact();
-      const Rational relative(std::ldexp(1.0, -40)), absolute(std::ldexp(1.0, -62));
-      for (int i = 0; i < 200 && a.high() - a.low() > CGAL::abs(a.low()) * relative + absolute; ++i)
-        a.refine();
-      x.interval = Interval_nt<>(internal::bisector_conic::to_ia(a.low()).inf(),
-                                 internal::bisector_conic::to_ia(a.high()).sup());
-    }
-    return {{x.interval, p.y()(x.interval)}};
+    const Interval_nt<> x = internal::bisector_conic::tightened(p.x()).interval;
+    return {{x, p.y()(x)}};
   }
 
   /// The four sides of the box, each with the side of it where the box lies

@@ -63,6 +63,14 @@ inline Sign certified_sign(const std::vector<Interval>& p, double x) {
   return v.inf() > 0 ? POSITIVE : v.sup() < 0 ? NEGATIVE : ZERO;
 }
 
+/// An enclosure of a to a relative 2^-40 (absolute 2^-62 near zero), by refining its
+/// isolating interval exactly: for users that need it tight, not only certified.
+inline Interval refined_enclosure(const Algebraic_real& a) {
+  const Rational relative(std::ldexp(1.0, -40)), absolute(std::ldexp(1.0, -62));
+  for (int i = 0; i < 200 && a.high() - a.low() > CGAL::abs(a.low()) * relative + absolute; ++i) a.refine();
+  return Interval(to_ia(a.low()).inf(), to_ia(a.high()).sup());
+}
+
 /*!
  * An exact x with an enclosing double interval. Three representations:
  * - a rational;
@@ -203,9 +211,7 @@ private:
       if (!(a0 > l.sup() && a1 < u.inf())) break;
       if (certified_sign(p, a0) == sl && certified_sign(p, a1) == -sl) return Interval(a0, a1);
     }
-    const Rational relative(std::ldexp(1.0, -40)), absolute(std::ldexp(1.0, -62));
-    for (int i = 0; i < 200 && a.high() - a.low() > CGAL::abs(a.low()) * relative + absolute; ++i) a.refine();
-    return Interval(to_ia(a.low()).inf(), to_ia(a.high()).sup());
+    return refined_enclosure(a);
   }
 
   // A rational number is kept as one: most ends of arcs are (at box sides and rational
@@ -352,6 +358,22 @@ inline Algebraic_x narrowed(const Algebraic_x& x) {
   }
   Algebraic_x r = x;
   r.interval = Interval(a, b);
+  return r;
+}
+
+/*!
+ * x with its enclosure tightened to a relative 2^-40, for a point to round (not for filters:
+ * it costs bisections): narrowed() first, then, where intervals cannot tell the signs that
+ * close (a flat resultant), by exact bisection. The exact root may have been made from a
+ * wide bracket, and its own double enclosure then stops early (at 1e-6 on a Voronoi vertex
+ * of the cube-cylinder under polar1).
+ */
+inline Algebraic_x tightened(const Algebraic_x& x) {
+  if (x.rational) return x;
+  Algebraic_x r = narrowed(x);
+  const double w = r.interval.sup() - r.interval.inf();
+  if (w > std::ldexp(std::abs(r.interval.inf()), -40) + std::ldexp(1.0, -62))
+    r.interval = refined_enclosure(x.exact());
   return r;
 }
 
