@@ -903,6 +903,44 @@ TEST(BisectorConicBackend, TightIntervalEnclosesAWidelyBracketedPointTightly) {
   EXPECT_LE(t[0].sup() - t[0].inf(), std::ldexp(1.0 / 3, -40));
 }
 
+// A point of a graph y = -y0(x)/y1(x) (c = 0: a line, or a hyperbola) at a rational x keeps
+// y as a formula, whose cheap enclosure can be a few ulps wide; the backend's to_interval()
+// gives y as its rational value would (internal::to_interval): a point when y is a double,
+// though the fraction's denominator is no power of two, else one ulp. The mesher rounds
+// Voronoi vertices from these boxes (at a dyadic vertex of an isotropic mesh, a wider box
+// took a stale violator's site an ulp off the vertex). Lines and hyperbolas through dyadic
+// and non-dyadic points, at dyadic x and at thirds.
+TEST(BisectorConicBackend, RationalPointsOfGraphsAreEnclosedAsTheirRationalY) {
+  namespace B = AV::internal::bisector_conic;
+  const AV::Bisector_conic_backend<K> backend;
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> D(-1000, 1000), S(0, 40);
+  int doubles = 0, others = 0, wider = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Q x = Q(D(rng)) / (k % 4 == 3 ? Q(3) : Q(std::ldexp(1.0, S(rng))));
+    Q y = Q(D(rng)) / Q(std::ldexp(1.0, S(rng)));
+    if (k % 2) y += Q(1) / Q(3 * D(rng) | 1); // (seldom a double)
+    // a x^2 + b x y + d x + e y + f = 0 through (x, y), e not a power of two
+    const Q a = k % 3 ? Q(0) : Q(D(rng)), b = k % 3 ? Q(0) : Q(D(rng)), d(D(rng)), e(3 * (D(rng) | 1));
+    if (b * x + e == 0) continue;
+    const Q f = -(a * x * x + b * x * y + d * x + e * y);
+    const Q l(f.denominator());
+    auto z = [&l](const Q& v) { return (v * l).numerator(); };
+    const std::array<Z, 6> c{{z(a), z(b), Z(0), z(d), z(e), z(f)}};
+    const Point p(B::Algebraic_x(x), B::Y_formula(std::make_shared<const Conic>(c), 0));
+    const std::pair<double, double> exact = AV::internal::to_interval(y);
+    const auto t = backend.to_interval(p);
+    EXPECT_EQ(std::make_pair(t[1].inf(), t[1].sup()), exact) << "k " << k;
+    EXPECT_LE(Q(p.y_interval().inf()), y) << "k " << k;
+    EXPECT_GE(Q(p.y_interval().sup()), y) << "k " << k;
+    (exact.first == exact.second ? doubles : others) += 1;
+    if (p.y_interval().sup() - p.y_interval().inf() > exact.second - exact.first) ++wider;
+  }
+  EXPECT_GT(doubles, 500);
+  EXPECT_GT(others, 500);
+  EXPECT_GT(wider, 500); // (else the test says nothing)
+}
+
 // The interval test that most lines fail (they keep one sign along the arc) agrees with the
 // exact path: on the bisector arcs of random sites, for the wedge lines of each pair (with the
 // enclosures of the wedge's rational forms, of which the lines are positive multiples), lines

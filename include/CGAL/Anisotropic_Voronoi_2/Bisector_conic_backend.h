@@ -57,7 +57,7 @@ public:
   std::pair<double, double> to_double(const Point_2& p) const { return p.to_double(); }
 
   std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const {
-    return {{p.x_interval(), p.y_interval()}};
+    return {{p.x_interval(), p.tight_y_interval()}};
   }
 
   /// The same, x to a relative 2^-40 (internal::bisector_conic::tightened()), for a point to

@@ -483,25 +483,37 @@ private:
 
   // The part of the non-vertical line g: d x + e y + f = 0 inside the box of cv, with
   // rational ends, as the general case below gives it: one segment (on a box side too), or
-  // nothing when the line misses the box or only touches a corner.
+  // nothing when the line misses the box or only touches a corner. An end where the line
+  // crosses the bottom or top side has that side's y: not computed again.
   template <class OutputIterator>
   static OutputIterator clip_line(const std::shared_ptr<const Conic_2>& g, const Curve_2& cv,
                                   OutputIterator oi) {
-    const Rational d((*g)[3]), e((*g)[4]), f((*g)[5]);
+    using namespace internal::bisector_conic;
+    const Integer &d = (*g)[3], &e = (*g)[4], &f = (*g)[5];
+    auto x_at = [&](const Rational& y) { // -(e y + f) / d, canonicalised once
+      return Rational(-(e * y.numerator() + f * y.denominator()), d * y.denominator());
+    };
     Rational lo = cv.xmin(), hi = cv.xmax();
-    if (!internal::bisector_conic::is_zero(d)) { // where the line meets y = ymin and y = ymax
-      Rational a = -(e * cv.ymin() + f) / d, b = -(e * cv.ymax() + f) / d;
-      if (b < a) std::swap(a, b);
-      lo = (std::max)(lo, a);
-      hi = (std::min)(hi, b);
+    const Rational *y_lo = nullptr, *y_hi = nullptr; // the ends' y, where known
+    if (!is_zero(d)) { // where the line meets y = ymin and y = ymax
+      Rational a = x_at(cv.ymin()), b = x_at(cv.ymax());
+      const Rational *y_a = &cv.ymin(), *y_b = &cv.ymax();
+      if (b < a) {
+        std::swap(a, b);
+        std::swap(y_a, y_b);
+      }
+      if (lo < a) lo = a, y_lo = y_a;
+      if (b < hi) hi = b, y_hi = y_b;
     } else {
-      const Rational y = -f / e;
+      const Rational y(-f, e);
       if (y < cv.ymin() || y > cv.ymax()) return oi;
     }
     if (!(lo < hi)) return oi;
-    const internal::bisector_conic::Y_formula y(g, 0);
-    *oi++ = Make_x_monotone_result(X_monotone_curve_2(
-        y, Point_2(internal::bisector_conic::Algebraic_x(lo), y), Point_2(internal::bisector_conic::Algebraic_x(hi), y)));
+    const Y_formula y(g, 0);
+    auto end = [&y](const Rational& x, const Rational* known) {
+      return known ? Point_2(x, *known) : Point_2(Algebraic_x(x), y);
+    };
+    *oi++ = Make_x_monotone_result(X_monotone_curve_2(y, end(lo, y_lo), end(hi, y_hi)));
     return oi;
   }
 

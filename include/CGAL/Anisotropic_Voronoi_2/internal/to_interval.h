@@ -55,6 +55,26 @@ inline std::pair<double, double> to_interval(mpz_srcptr n, mpz_srcptr d) {
   return v > 0 ? std::make_pair(v, away) : std::make_pair(away, v);
 }
 
+/// The same, a point also when n / d is a double though d is not a power of two (n / d not
+/// in lowest terms): the truncated quotient v is then exact, v d = n.
+inline std::pair<double, double> to_interval_exact(mpz_srcptr n, mpz_srcptr d) {
+  const std::pair<double, double> r = to_interval(n, d);
+  if (r.first == r.second) return r;
+  const double v = std::abs(r.first) < std::abs(r.second) ? r.first : r.second; // (toward zero)
+  int e;
+  const double m = std::frexp(v, &e); // v = m 2^e, m 2^53 an integer
+  mpz_t a, b;
+  mpz_init_set_d(a, std::ldexp(m, 53));
+  mpz_init(b);
+  mpz_mul(a, a, d); // v d 2^(53 - e)
+  if (e < 53) mpz_mul_2exp(b, n, 53 - e);
+  else mpz_mul_2exp(a, a, e - 53);
+  const bool exact = mpz_cmp(a, e < 53 ? b : n) == 0;
+  mpz_clear(a);
+  mpz_clear(b);
+  return exact ? std::make_pair(v, v) : r;
+}
+
 /// The same for a Gmpq (a point exactly when q is a double).
 inline std::pair<double, double> to_interval(const Gmpq& q) {
   return to_interval(mpq_numref(q.mpq()), mpq_denref(q.mpq()));

@@ -23,25 +23,33 @@ class Point_2 {
     Y_formula y;
     Interval iy;
     std::shared_ptr<const Conic_2> f, g; // two curves through the point, if known
+    mutable boost::optional<Interval> tight_iy; // (on first use)
   };
 
 public:
   Point_2() : rep_(origin()) {}
-  Point_2(const Rational& x, const Rational& y)
-    : rep_(std::make_shared<const Rep>(
-          Rep{Algebraic_x(x), Y_formula(y), to_ia(y), nullptr, nullptr})) {}
-  /// The point (x, y(x)). A graph y = -y0/y1 at a rational x gives a rational point.
-  Point_2(const Algebraic_x& x, const Y_formula& y) : rep_(make_rep(x, y, nullptr, nullptr)) {}
+  Point_2(const Rational& x, const Rational& y) : rep_(rational_rep(x, y)) {}
+  /// The point (x, y(x)). On a graph y = -y0/y1 at a rational x, y is rational but stays a
+  /// formula: canonicalising that fraction of some hundred bits cost a sixth of a loose
+  /// diagram of one metric (lines for bisectors), and only exact fallbacks need y.
+  Point_2(const Algebraic_x& x, const Y_formula& y) : Point_2(x, y, nullptr, nullptr) {}
   /// The same, for a common point of the curves f and g (so that conics through all their
   /// common points are recognised: see vanishes()).
   Point_2(const Algebraic_x& x, const Y_formula& y, std::shared_ptr<const Conic_2> f,
           std::shared_ptr<const Conic_2> g)
-    : rep_(make_rep(x, y, std::move(f), std::move(g))) {}
+    : rep_(std::make_shared<const Rep>(Rep{x, y, y(x.interval), std::move(f), std::move(g), boost::none})) {}
 
   const Algebraic_x& x() const { return rep_->x; }
   const Y_formula& y() const { return rep_->y; }
   const Interval& x_interval() const { return rep_->x.interval; }
   const Interval& y_interval() const { return rep_->iy; }
+  /// The same, as tight as y's rational value would give it (a point when y is a double)
+  /// where x is rational on a graph, made on first use: for the diagrams and the mesher,
+  /// which round Voronoi vertices (the filters above take y_interval()).
+  const Interval& tight_y_interval() const {
+    if (!rep_->tight_iy) rep_->tight_iy = tight_enclosure();
+    return *rep_->tight_iy;
+  }
   /// Whether h vanishes here because it is a combination of two curves through the point:
   /// at a Voronoi vertex of sites u, v, w on the bisectors of (u, v) and (v, w), the third
   /// bisector d_u^2 - d_w^2 is their sum. (False says nothing.)
@@ -59,20 +67,28 @@ public:
   }
 
 private:
-  static std::shared_ptr<const Rep> make_rep(const Algebraic_x& x, const Y_formula& y,
-                                             std::shared_ptr<const Conic_2> f,
-                                             std::shared_ptr<const Conic_2> g) {
-    if (x.rational && !y.is_constant() && y.branch() == 0) {
-      const Rational xq = x.rational_value();
-      const Rational yq = -evaluate(y.conic()->y0(), xq) / evaluate(y.conic()->y1(), xq);
-      return std::make_shared<const Rep>(
-          Rep{x, Y_formula(yq), to_ia(yq), std::move(f), std::move(g)});
-    }
-    return std::make_shared<const Rep>(Rep{x, y, y(x.interval), std::move(f), std::move(g)});
+  Interval tight_enclosure() const {
+    const Algebraic_x& x = rep_->x;
+    const Y_formula& y = rep_->y;
+    if (!x.rational || y.is_constant() || y.branch() != 0) return rep_->iy;
+    const Polynomial_1 &p = y.conic()->y0(), &q = y.conic()->y1();
+    if (is_zero(p)) return Interval(0);
+    Integer dp, dq; // -p(x)/q(x) as one fraction: both homogenised to the higher degree
+    Integer a = homogeneous_value(p, x.rational_value(), dp), b = homogeneous_value(q, x.rational_value(), dq);
+    if (p.degree() < q.degree()) a *= dq / dp;
+    else if (q.degree() < p.degree()) b *= dp / dq;
+    if (is_negative(b)) b = -b;
+    else a = -a;
+    return Interval(internal::to_interval_exact(a.mpz(), b.mpz()));
+  }
+  static std::shared_ptr<const Rep> rational_rep(const Rational& x, const Rational& y) {
+    const Y_formula c(y);
+    const Interval iy = c(Interval(0)); // (the constant's enclosure, made once)
+    return std::make_shared<const Rep>(Rep{Algebraic_x(x), c, iy, nullptr, nullptr, iy});
   }
   static const std::shared_ptr<const Rep>& origin() {
     static const std::shared_ptr<const Rep> o =
-        std::make_shared<const Rep>(Rep{Algebraic_x(Rational(0)), Y_formula(Rational(0)), Interval(0), nullptr, nullptr});
+        std::make_shared<const Rep>(Rep{Algebraic_x(Rational(0)), Y_formula(Rational(0)), Interval(0), nullptr, nullptr, Interval(0)});
     return o;
   }
   std::shared_ptr<const Rep> rep_;
