@@ -1,8 +1,10 @@
 // Timed driver: the exact diagram for n sites, random or mesh-like, with one backend, either
 // at once (envelope) or by insertion into a loose diagram of the unit square (loose).
-//   bench_diagram [--backend bisector|algebraic|conic] [--input random|mesh] [--order file|random|morton]
-//                 [--method envelope|loose] N...
+//   bench_diagram [--backend bisector|algebraic|conic] [--input random|mesh|iso|const]
+//                 [--order file|random|morton] [--method envelope|loose] N...
 //   bench_diagram --input mesh --write-sites FILE N    (the same sites in avd's format)
+// mesh, iso and const are jittered grids whose metric follows the spacing (site_sets.h,
+// Grid_metric): turning, isotropic, constant anisotropic (the last two: bisectors are lines).
 // Sites lie in the unit square (coordinates and metric entries on a 2^-20 grid, see
 // site_sets.h), the diagram is computed in the unit square.
 // Prints one line per N: input, n, backend, seconds, V, E, F, orphans; for loose also the mean
@@ -38,12 +40,21 @@ void print(const std::string& input, const std::string& order, const std::string
             << CGAL::Anisotropic_Voronoi_2::Bisector_conic_filter::failures();
 }
 
+std::vector<CGAL::Anisotropic_site_2<K>> sites(const std::string& input, int n) {
+  namespace AV = CGAL::Anisotropic_Voronoi_2;
+  if (input == "random") return AV::random_sites<K>(n, 1, 100.0);
+  const AV::Grid_metric m = input == "iso"     ? AV::Grid_metric::isotropic
+                            : input == "const" ? AV::Grid_metric::constant
+                                               : AV::Grid_metric::turning;
+  if (m == AV::Grid_metric::turning && input != "mesh") throw std::invalid_argument("unknown input " + input);
+  return AV::jittered_grid_sites<K>(n, 1, m);
+}
+
 template <class Backend>
 void run(const std::string& input, const std::string& order, const std::string& method, int n,
          const char* name) {
   namespace AV = CGAL::Anisotropic_Voronoi_2;
-  std::vector<CGAL::Anisotropic_site_2<K>> s =
-      input == "mesh" ? AV::jittered_grid_sites<K>(n, 1) : AV::random_sites<K>(n, 1, 100.0);
+  std::vector<CGAL::Anisotropic_site_2<K>> s = sites(input, n);
   if (order != "file") AV::reorder_sites<K>(s, order == "morton", 1);
   AV::Bisector_conic_filter::reset_failures();
   const K::Iso_rectangle_2 unit(K::Point_2(0, 0), K::Point_2(1, 1));
@@ -92,7 +103,7 @@ std::string exact_decimal(const CGAL::Gmpq& q) {
 
 void write_sites(const std::string& input, int n, const std::string& file) {
   namespace AV = CGAL::Anisotropic_Voronoi_2;
-  const auto s = input == "mesh" ? AV::jittered_grid_sites<K>(n, 1) : AV::random_sites<K>(n, 1, 100.0);
+  const auto s = sites(input, n);
   std::ofstream out(file);
   out << "# bench_diagram --input " << input << " --write-sites " << file << " " << n << "\n";
   for (const auto& v : s)
@@ -101,7 +112,7 @@ void write_sites(const std::string& input, int n, const std::string& file) {
         << exact_decimal(v.metric.m22()) << "\n";
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::string backend = "bisector", input = "mesh", order = "file", method = "envelope";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--backend") && i + 1 < argc) backend = argv[++i];
@@ -127,4 +138,7 @@ int main(int argc, char** argv) {
       }
     }
   }
+} catch (const std::exception& e) {
+  std::cerr << "bench_diagram: " << e.what() << "\n";
+  return 2;
 }

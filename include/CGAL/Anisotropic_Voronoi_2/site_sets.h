@@ -40,11 +40,19 @@ std::vector<Anisotropic_site_2<K>> random_sites(int n, unsigned seed, double max
   return s;
 }
 
-/// About n sites on a jittered k x k grid of the unit square (k = round(sqrt n)), with
-/// M = R(t) diag(1/h1^2, 1/h2^2) R(t)^T, h1 = 1.5 (1 + x/2) / k, h2 = h1 / 3, t = 90 deg * x:
-/// sizes follow the spacing and the direction turns across the square. Row-major order.
+/// The metric of jittered_grid_sites(), with sizes that follow the grid's spacing 1/k.
+enum class Grid_metric {
+  turning,   ///< M = R(t) diag(1/h1^2, 1/h2^2) R(t)^T, h1 = 1.5 (1 + x/2) / k, h2 = h1 / 3, t = 90 deg * x
+  isotropic, ///< M = I / h^2, h = 1.5 / k: every bisector a line, the diagram Euclidean
+  constant   ///< h1 = 2 / k, h2 = h1 / 3 at 30 deg everywhere: lines, an affine image of Euclidean
+};
+
+/// About n sites on a jittered k x k grid of the unit square (k = round(sqrt n)), with a
+/// metric whose sizes follow the spacing (by default the direction turns across the square).
+/// Row-major order.
 template <class K>
-std::vector<Anisotropic_site_2<K>> jittered_grid_sites(int n, unsigned seed) {
+std::vector<Anisotropic_site_2<K>> jittered_grid_sites(int n, unsigned seed,
+                                                       Grid_metric metric = Grid_metric::turning) {
   const int k = std::max(1, int(std::lround(std::sqrt(double(n)))));
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-0.3, 0.3);
@@ -53,9 +61,10 @@ std::vector<Anisotropic_site_2<K>> jittered_grid_sites(int n, unsigned seed) {
     for (int j = 0; j < k; ++j) {
       const double x = internal::round_to_grid((i + 0.5 + U(rng)) / k),
                    y = internal::round_to_grid((j + 0.5 + U(rng)) / k);
-      const double h1 = 1.5 * (1 + x / 2) / k, h2 = h1 / 3;
-      s.emplace_back(typename K::Point_2(x, y),
-                     internal::rotated_metric<K>(1 / (h1 * h1), 1 / (h2 * h2), M_PI / 2 * x));
+      double h1 = 1.5 * (1 + x / 2) / k, h2 = h1 / 3, t = M_PI / 2 * x;
+      if (metric == Grid_metric::isotropic) h1 = h2 = 1.5 / k, t = 0;
+      if (metric == Grid_metric::constant) h1 = 2.0 / k, h2 = h1 / 3, t = M_PI / 6;
+      s.emplace_back(typename K::Point_2(x, y), internal::rotated_metric<K>(1 / (h1 * h1), 1 / (h2 * h2), t));
     }
   return s;
 }

@@ -71,14 +71,12 @@ private:
     const Algebraic_x& x = rep_->x;
     const Y_formula& y = rep_->y;
     if (!x.rational || y.is_constant() || y.branch() != 0) return rep_->iy;
-    const Polynomial_1 &p = y.conic()->y0(), &q = y.conic()->y1();
-    if (is_zero(p)) return Interval(0);
-    Integer dp, dq; // -p(x)/q(x) as one fraction: both homogenised to the higher degree
-    Integer a = homogeneous_value(p, x.rational_value(), dp), b = homogeneous_value(q, x.rational_value(), dq);
-    if (p.degree() < q.degree()) a *= dq / dp;
-    else if (q.degree() < p.degree()) b *= dp / dq;
-    if (is_negative(b)) b = -b;
-    else a = -a;
+    Integer a, b;
+    y.fraction_at(x.rational_value(), a, b);
+    if (is_negative(b)) {
+      a = -a;
+      b = -b;
+    }
     return Interval(internal::to_interval_exact(a.mpz(), b.mpz()));
   }
   static std::shared_ptr<const Rep> rational_rep(const Rational& x, const Rational& y) {

@@ -55,6 +55,40 @@ public:
     return (-conic_->y1(x) + branch_ * r) / (2 * fast(conic_->interval(2)));
   }
 
+  /// A constant, or a graph (branch 0: c = 0) at a rational x = p / q, as a fraction n / d
+  /// of integers (d != 0, not in lowest terms): y = -(a x^2 + d x + f) / (b x + e) times
+  /// q^2 / q^2 (q / q for a line), in place in n and d (of their own representations).
+  void fraction_at(const Rational& x, Integer& n, Integer& d) const {
+    CGAL_precondition(branch_ == 0);
+    if (!conic_) {
+      n = value_.numerator();
+      d = value_.denominator();
+      return;
+    }
+    const std::array<Integer, 6>& k = conic_->coefficients();
+    const mpz_srcptr p = mpq_numref(x.mpq()), q = mpq_denref(x.mpq());
+    const mpz_ptr rn = n.mpz(), rd = d.mpz();
+    if (is_zero(k[0]) && is_zero(k[1])) { // -(d p + f q) / (e q)
+      mpz_mul(rn, k[3].mpz(), p);
+      mpz_addmul(rn, k[5].mpz(), q);
+      mpz_neg(rn, rn);
+      mpz_mul(rd, k[4].mpz(), q);
+      return;
+    }
+    mpz_t t;
+    mpz_init(t);
+    mpz_mul(rn, k[0].mpz(), p); // ((a p + d q) p + f q^2)
+    mpz_addmul(rn, k[3].mpz(), q);
+    mpz_mul(rn, rn, p);
+    mpz_mul(t, q, q);
+    mpz_addmul(rn, k[5].mpz(), t);
+    mpz_neg(rn, rn);
+    mpz_mul(rd, k[1].mpz(), p); // (b p + e q) q
+    mpz_addmul(rd, k[4].mpz(), q);
+    mpz_mul(rd, rd, q);
+    mpz_clear(t);
+  }
+
   /// y = (u + s sqrt(w)) / v.
   void polynomials(Polynomial_1& u, Polynomial_1& v, Polynomial_1& w, int& s) const {
     if (!conic_) {
@@ -110,6 +144,15 @@ inline Comparison_result compare_y(const Y_formula& y1, const Y_formula& y2, con
   if (y1.is_constant() && y2.is_constant()) return CGAL::compare(y1.constant(), y2.constant());
   if (const auto r = compare_y_filtered(y1, y2, x)) return *r;
   Bisector_conic_filter::count_failure();
+  if (x.rational && y1.branch() == 0 && y2.branch() == 0) { // two fractions (no polynomials)
+    Integer n1, d1, n2, d2;
+    y1.fraction_at(x.rational_value(), n1, d1);
+    y2.fraction_at(x.rational_value(), n2, d2);
+    const int s = mpz_sgn(d1.mpz()) * mpz_sgn(d2.mpz());
+    mpz_mul(n1.mpz(), n1.mpz(), d2.mpz()); // (n1, n2: their own representations)
+    mpz_mul(n2.mpz(), n2.mpz(), d1.mpz());
+    return Comparison_result(s * CGAL::sign(mpz_cmp(n1.mpz(), n2.mpz())));
+  }
   Polynomial_1 u1, v1, w1, u2, v2, w2;
   int s1, s2;
   y1.polynomials(u1, v1, w1, s1);
