@@ -119,8 +119,9 @@ std::pair<double, double> to_double(const Point_2& p) const;
 
 /*!
 Intervals certified to contain the coordinates of `p`. The loose diagram filters with them
-(which faces a new site can reach), so they must enclose the exact values; tightness only
-affects speed.
+(which faces a new site can reach), so they must enclose the exact values; tightness affects
+speed, and the mesher's choice of sites, since it rounds a Voronoi vertex from the centre of
+its box (the bisector backend gives a coordinate that is a double as that point).
 */
 std::array<Interval_nt<>, 2> to_interval(const Point_2& p) const;
 
