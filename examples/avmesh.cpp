@@ -40,7 +40,8 @@ const char* const usage =
     "             most R there (1/sqrt(3) ~ 0.58 gives unit edges). --max-sites: stop there and\n"
     "             say so. --output: default INPUT without .poly, plus .1. --format: default node,svg.\n"
     "--svg-diagram: draw the anisotropic Voronoi diagram under the mesh (like Figure 1).\n"
-    "--convex-hull: mesh the convex hull of the input (triangle -c). --no-normalize: define the\n"
+    "--convex-hull: mesh the convex hull of the input (triangle -c; without it, segments that\n"
+    "             enclose no region give an empty mesh and a warning). --no-normalize: define the\n"
     "             diagram by M itself instead of (det M)^(-1/2) M (Section 9's variant).\n"
     "--no-seeds:  with --max-radius, do not place sites front by front from the boundary\n"
     "             before refinement (then every site is a split point or a Voronoi vertex).\n"
@@ -203,6 +204,9 @@ int run(const Options& o) {
     if (o.svg_diagram) AV::IO::write_mesh_svg(m, o.output + ".svg", AV::IO::Mesh_svg_options(), mesher.diagram());
     else AV::IO::write_mesh_svg(m, o.output + ".svg");
   }
+  if (m.triangles.empty()) // (Triangle's own behaviour, but seldom what was meant)
+    std::cerr << "avmesh: warning: " << o.input << ": the mesh is empty: no triangle lies inside "
+              << "the segments and outside the holes (--convex-hull meshes the convex hull)\n";
   // The quality reached, measured as the criteria measure it (in double, for the report).
   double min_angle = 180, max_radius = 0;
   for (const auto& t : m.triangles) {
@@ -224,7 +228,9 @@ int run(const Options& o) {
               << r.splits_outside_cells << " (no point of the cell found), " << r.splits_on_small_angle_shells
               << " (kept on shells at small input angles)\n"
               << "triangles:          " << m.triangles.size() << "\n"
-              << "min angle (metric): " << min_angle << " degrees (bound " << o.min_angle << ")\n";
+              << "min angle (metric): ";
+    if (m.triangles.empty()) std::cout << "none (no triangles)\n";
+    else std::cout << min_angle << " degrees (bound " << o.min_angle << ")\n";
     if (o.max_radius > 0)
       std::cout << "max radius (metric): " << max_radius << " (bound " << o.max_radius << ")\n";
     std::cout << "forced by input:    " << r.forced_triangles.size() << " triangles\n";

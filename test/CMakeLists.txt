@@ -132,6 +132,10 @@ if(TARGET avmesh)
     "-DSTDOUT_REGEX=complete: +yes" -DSVG=${out}/default_output.1.svg "-DSVG_REGEX=<polygon")
   avmesh_cli_test(convex_hull 0 "-DARGS=${poly}/box.poly|--convex-hull|--output|${out}/box|--format|node"
     "-DSTDOUT_REGEX=input: .*8 vertices, 5 segments, 1 holes.*complete: +yes")
+  # Without it the box's one side encloses nothing: an empty mesh, said so.
+  avmesh_cli_test(empty_domain 0 "-DARGS=${poly}/box.poly|--output|${out}/box_empty|--format|node"
+    "-DSTDOUT_REGEX=triangles: +0[^0-9]+min angle \\(metric\\): none"
+    "-DSTDERR_REGEX=warning: .*box.poly: the mesh is empty")
   # Both backends build the same mesh (an independent cross-check of the two traits classes).
   foreach(backend algebraic bisector)
     avmesh_cli_test(face_${backend} 0
