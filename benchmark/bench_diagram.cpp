@@ -43,11 +43,10 @@ void print(const std::string& input, const std::string& order, const std::string
 std::vector<CGAL::Anisotropic_site_2<K>> sites(const std::string& input, int n) {
   namespace AV = CGAL::Anisotropic_Voronoi_2;
   if (input == "random") return AV::random_sites<K>(n, 1, 100.0);
-  const AV::Grid_metric m = input == "iso"     ? AV::Grid_metric::isotropic
-                            : input == "const" ? AV::Grid_metric::constant
-                                               : AV::Grid_metric::turning;
-  if (m == AV::Grid_metric::turning && input != "mesh") throw std::invalid_argument("unknown input " + input);
-  return AV::jittered_grid_sites<K>(n, 1, m);
+  if (input == "mesh") return AV::jittered_grid_sites<K>(n, 1, AV::Grid_metric::turning);
+  if (input == "iso") return AV::jittered_grid_sites<K>(n, 1, AV::Grid_metric::isotropic);
+  if (input == "const") return AV::jittered_grid_sites<K>(n, 1, AV::Grid_metric::constant);
+  throw std::invalid_argument("unknown input " + input);
 }
 
 template <class Backend>
