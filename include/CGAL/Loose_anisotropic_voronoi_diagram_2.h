@@ -209,6 +209,7 @@ private:
   using Map = boost::container::flat_map<K1, T, std::less<K1>, Small<std::pair<K1, T>, N>>;
   typedef Set<Face_handle> Face_set;
   typedef Small<Interval_box, 4> Part_boxes;
+  typedef Small<Arr_curve_2, 4> Curves; // the x-monotone parts of a clipped bisector
   typedef Map<std::pair<const void*, std::size_t>, Sign> Sign_cache;
   typedef Anisotropic_Voronoi_2::internal::Local_point_location<
       Base_arrangement, typename Base::Point_location, Face_set>
@@ -440,7 +441,7 @@ private:
         observer_.fresh.clear();
         const Bisector& b = bisector(ps.index, ub.first);
         bool isolated_points = false, done = false;
-        std::vector<Arr_curve_2> curves;
+        Curves curves;
         if (overlay_ == Overlay::local) {
           // (the pencil needs every point of the clipped bisector on a part: none isolated)
           curves = clipped(b, clip_box(ub.second, true), isolated_points);
@@ -663,10 +664,10 @@ private:
 
   // The x-monotone parts of the bisector b in the box c; `isolated_points` tells whether
   // it also has points on none of them there.
-  std::vector<Arr_curve_2> clipped(const Bisector& b, const Box_2& c, bool& isolated_points) const {
-    std::vector<typename Backend::Curve_or_point> parts;
+  Curves clipped(const Bisector& b, const Box_2& c, bool& isolated_points) const {
+    Small<typename Backend::Curve_or_point, 4> parts;
     this->backend().clip_integer_conic_to_box(exact(b), c, std::back_inserter(parts));
-    std::vector<Arr_curve_2> curves;
+    Curves curves;
     for (const auto& part : parts)
       if (const auto* cv = boost::get<Arr_curve_2>(&part)) curves.push_back(*cv);
     isolated_points = curves.size() < parts.size();
@@ -770,7 +771,7 @@ private:
   // change: false, with the arrangement untouched, when a case is not handled here.
   // With `pencil`, the cuts on edges that an earlier owner completed are taken from it, and
   // what this one completes is recorded there.
-  bool overlay_locally(const Paraboloid& ps, std::size_t u, const std::vector<Arr_curve_2>& curves,
+  bool overlay_locally(const Paraboloid& ps, std::size_t u, const Curves& curves,
                        const Face_set& searched, Pencil* pencil) {
     const auto& tr = *this->traits_;
     const auto equal = tr.equal_2_object();
@@ -1011,7 +1012,7 @@ private:
   // The part of the clipped bisector b (x-monotone `curves`) through the vertex v, which lies
   // on b inside the clipping slab: the only part whose box meets v's, or -1 if not certain.
   // `boxes` keeps the parts' boxes from call to call.
-  int part_through(const Bisector& b, const std::vector<Arr_curve_2>& curves, Vertex_handle v,
+  int part_through(const Bisector& b, const Curves& curves, Vertex_handle v,
                    Part_boxes& boxes) const {
     if (curves.size() == 1) return 0;
     const auto& tr = *this->traits_;

@@ -93,11 +93,18 @@ public:
       throw Backend_error("bisector conic backend: the zero polynomial has no curve");
     const Rational x0 = internal::to_gmpq(b.xmin()), x1 = internal::to_gmpq(b.xmax()),
                    y0 = internal::to_gmpq(b.ymin()), y1 = internal::to_gmpq(b.ymax());
-    std::vector<boost::variant<Point_2, X_monotone_curve_2>> parts;
+    boost::container::small_vector<boost::variant<Point_2, X_monotone_curve_2>, 4> parts;
     traits_.make_x_monotone_2_object()(Curve_2(std::make_shared<const Conic_2>(z), x0, y0, x1, y1),
                                        std::back_inserter(parts));
     // A part on a side of the box is left out. Only a conic without x^2 (y^2) term can
-    // contain a horizontal (vertical) line: for the others no part needs the test.
+    // contain a horizontal (vertical) line: for the others no part needs the test. The
+    // conic contains the line y = p / q iff a = 0, b p + d q = 0 and c p^2 + e p q + f q^2 = 0.
+    auto contains_level = [&z](const Rational& y) {
+      if (z[0] != 0 || (z[1] == 0 && z[3] != 0)) return false; // (most: no arithmetic)
+      const Gmpz &p = y.numerator(), &q = y.denominator();
+      return z[1] * p + z[3] * q == 0 && (z[2] * p + z[4] * q) * p + z[5] * q * q == 0;
+    };
+    const bool level_sides = contains_level(y0) || contains_level(y1);
     const Y_formula bottom(y0), top(y1);
     for (const auto& part : parts) {
       if (const Point_2* p = boost::get<Point_2>(&part)) {
@@ -109,7 +116,7 @@ public:
       if (cv.is_vertical()) {
         on_side = z[2] == 0 &&
                   (compare(cv.left().x(), x0) == EQUAL || compare(cv.left().x(), x1) == EQUAL);
-      } else if (z[0] == 0) {
+      } else if (level_sides) {
         const Algebraic_x q = internal::bisector_conic::x_between(cv.left().x(), cv.right().x());
         on_side = compare_y(cv.y(), bottom, q) == EQUAL || compare_y(cv.y(), top, q) == EQUAL;
       } else {

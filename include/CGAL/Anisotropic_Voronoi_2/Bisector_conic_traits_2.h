@@ -490,8 +490,15 @@ private:
                                   OutputIterator oi) {
     using namespace internal::bisector_conic;
     const Integer &d = (*g)[3], &e = (*g)[4], &f = (*g)[5];
-    auto x_at = [&](const Rational& y) { // -(e y + f) / d, canonicalised once
-      return Rational(-(e * y.numerator() + f * y.denominator()), d * y.denominator());
+    auto x_at = [&](const Rational& y) { // -(e y + f) / d, written in place, canonicalised once
+      Rational x;
+      const mpz_ptr n = mpq_numref(x.mpq()), m = mpq_denref(x.mpq());
+      mpz_mul(n, e.mpz(), mpq_numref(y.mpq()));
+      mpz_addmul(n, f.mpz(), mpq_denref(y.mpq()));
+      mpz_neg(n, n);
+      mpz_mul(m, d.mpz(), mpq_denref(y.mpq()));
+      mpq_canonicalize(x.mpq());
+      return x;
     };
     Rational lo = cv.xmin(), hi = cv.xmax();
     const Rational *y_lo = nullptr, *y_hi = nullptr; // the ends' y, where known
@@ -533,7 +540,9 @@ private:
       for (const auto& r : real_roots(f->y0())) vertical_at(r.first, f);
       return oi;
     }
-    if (f->degree_in_y() == 1 && f->y1().degree() == 1) {
+    // (The tests read the coefficients a, b, e = k[0], k[1], k[4]: building y1() and y0() as
+    // polynomials for them was a tenth of the allocations of a loose diagram of lines.)
+    if (f->degree_in_y() == 1 && !is_zero((*f)[1])) {
       // (b x + e) y + y0(x): a vertical line x = -e/b is a component iff y0 vanishes there.
       const Rational pole(-f->y1()[0], f->y1()[1]);
       if (sign_at(f->y0(), pole) == ZERO) {
@@ -555,7 +564,7 @@ private:
       for (const auto& line : lines) make_x_monotone(Curve_2(line, cv.xmin(), cv.ymin(), cv.xmax(), cv.ymax()), oi);
       if (!lines.empty()) return oi;
     }
-    if (g->degree_in_y() == 1 && g->y1().degree() == 0 && g->y0().degree() <= 1)
+    if (g->degree_in_y() == 1 && is_zero((*g)[1]) && is_zero((*g)[0]))
       return clip_line(g, cv, oi); // the bisector of two sites with one metric
     if (cv.xmin() == cv.xmax()) return oi;
     typedef boost::container::small_vector<Algebraic_x, 6> Xs; // (no allocation, mostly)

@@ -413,6 +413,21 @@ inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
   const int m = f.degree_in_y(), n = g.degree_in_y();
   if (m == 0) return f.y0();
   if (n == 0) return g.y0();
+  if (m == 1 && n == 1) { // f1 g0 - f0 g1 from the coefficients: lines and graphs meet often
+    // f1 = b x + e, f0 = a x^2 + d x + f (k[0..5] = a b c d e f); coefficient i of x^i is
+    // the sum of the terms u[p] v[q] - u[q] v[p] for the pairs (p, q) of row i.
+    static constexpr int pairs[4][2][2] = {
+        {{4, 5}, {-1, -1}}, {{1, 5}, {4, 3}}, {{1, 3}, {4, 0}}, {{1, 0}, {-1, -1}}};
+    const std::array<Integer, 6>&u = f.coefficients(), &v = g.coefficients();
+    std::array<Integer, 4> r; // (of their own representations, written in place)
+    for (int i = 0; i < 4; ++i)
+      for (const auto& t : pairs[i])
+        if (t[0] >= 0) {
+          mpz_addmul(r[i].mpz(), u[t[0]].mpz(), v[t[1]].mpz());
+          mpz_submul(r[i].mpz(), u[t[1]].mpz(), v[t[0]].mpz());
+        }
+    return Polynomial_1(r.begin(), r.end());
+  }
   return resultant_y(m, n, Polynomial_1(f.y2()), f.y1(), f.y0(), Polynomial_1(g.y2()), g.y1(), g.y0());
 }
 /// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty),
