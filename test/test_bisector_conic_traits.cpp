@@ -620,6 +620,11 @@ TEST(CertifiedRoots, IntervalResultantHasTheExactSigns) {
       b[4] = b[4] == 0 ? Z(1) : b[4];
       const Conic f(a), g(b);
       const B::Polynomial_1 exact = B::resultant_y(f, g);
+      if (f.degree_in_y() == 1 && g.degree_in_y() == 1) { // (written out from the coefficients)
+        ASSERT_EQ(exact, B::resultant_y(1, 1, B::Polynomial_1(f.y2()), f.y1(), f.y0(),
+                                        B::Polynomial_1(g.y2()), g.y1(), g.y0()))
+            << "k " << k;
+      }
       CGAL::FPU_set_cw(mode);
       const std::vector<B::Interval> ri = B::resultant_y_interval(f, g);
       if (CGAL::FPU_get_cw() != mode) ++changed;
@@ -818,6 +823,35 @@ std::vector<Arc> bisector_arcs(const std::vector<Site>& s, int a, int b) {
   for (const auto& p : parts)
     if (const Arc* c = boost::get<Arc>(&p)) r.push_back(*c);
   return r;
+}
+
+// The backend leaves out the parts of a conic on the box's sides, and only those: conics
+// with a horizontal side's line as a component (b != 0 or b = d = 0; the exact test on the
+// coefficients decides which conics are looked at), and for contrast lines near a side.
+TEST(BisectorConicBackend, PartsOnAHorizontalSideAreLeftOut) {
+  const AV::Bisector_conic_backend<K> backend;
+  const K::Iso_rectangle_2 box(KPoint(0, 0), KPoint(4, 4));
+  typedef AV::Bisector_conic_backend<K>::Conic_coefficients C;
+  auto ends = [&](const C& c) {
+    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
+    backend.clip_to_box(c, box, std::back_inserter(parts));
+    std::vector<std::array<double, 4>> r;
+    for (const auto& p : parts) {
+      const Arc& a = boost::get<Arc>(p);
+      r.push_back({{a.left().to_double().first, a.left().to_double().second,
+                    a.right().to_double().first, a.right().to_double().second}});
+    }
+    std::sort(r.begin(), r.end());
+    return r;
+  };
+  typedef std::vector<std::array<double, 4>> Ends;
+  EXPECT_EQ(ends({0, 1, 0, 0, -1, 0}), (Ends{{{1, 0, 1, 4}}}));          // y (x - 1): x = 1 only
+  EXPECT_EQ(ends({0, 1, 1, -4, -7, 12}), (Ends{{{0, 3, 3, 0}}}));        // (y - 4)(x + y - 3)
+  EXPECT_EQ(ends({0, 0, 1, 0, -2, 0}), (Ends{{{0, 2, 4, 2}}}));          // y (y - 2)
+  EXPECT_EQ(ends({0, 0, 0, 0, 1, -4}), Ends{});                          // y = 4
+  EXPECT_EQ(ends({0, 0, 0, 0, 1, FT(-255, 64)}), (Ends{{{0, 255. / 64, 4, 255. / 64}}}));
+  EXPECT_EQ(ends({0, 1, 0, 0, FT(-1, 64), 0}), (Ends{{{1. / 64, 0, 1. / 64, 4}}})); // y (x - 1/64)
+  EXPECT_EQ(ends({0, 2, 0, -1, 0, 0}), (Ends{{{0, 0.5, 4, 0.5}}}));       // x (2 y - 1)
 }
 
 // tight_interval() encloses a point tightly even when its cheap box is wide, as a Voronoi
