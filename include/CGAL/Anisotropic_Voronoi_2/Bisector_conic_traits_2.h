@@ -540,11 +540,11 @@ private:
       for (const auto& r : real_roots(f->y0())) vertical_at(r.first, f);
       return oi;
     }
-    // (The tests read the coefficients a, b, e = k[0], k[1], k[4]: building y1() and y0() as
-    // polynomials for them was a tenth of the allocations of a loose diagram of lines.)
+    // (The tests read a = k[0] and b = k[1]: building y1() and y0() as polynomials only for
+    // their degrees was a tenth of the allocations of a loose diagram of lines.)
     if (f->degree_in_y() == 1 && !is_zero((*f)[1])) {
       // (b x + e) y + y0(x): a vertical line x = -e/b is a component iff y0 vanishes there.
-      const Rational pole(-f->y1()[0], f->y1()[1]);
+      const Rational pole(-(*f)[4], (*f)[1]);
       if (sign_at(f->y0(), pole) == ZERO) {
         const std::array<Integer, 6>& k = f->coefficients();
         vertical_at(Algebraic_x(pole), std::make_shared<const Conic_2>(std::array<Integer, 6>{
