@@ -1041,6 +1041,58 @@ TEST(BisectorConicBackend, LineMeetsInteriorAgreesWithTheExactPath) {
   EXPECT_GT(decided, missing / 2); // (most lines that miss it are told by the enclosures)
 }
 
+// Lines nearly parallel to a long arc, a little off it (as the sides of a wedge are to the
+// Voronoi arc between its sites): the enclosures tell those that miss it without the exact
+// path, where halving the arc's x-range alone would need pieces as narrow as their distance,
+// far more than its 64; and a line that crosses it once, by its signs at the ends. One that
+// crosses it twice goes to the exact path. All agree with the exact path.
+TEST(BisectorConicBackend, LinesAlongAnArcAreToldByTheEnclosures) {
+  const AV::Bisector_conic_backend<K> backend;
+  typedef AV::Bisector_conic_backend<K>::Conic_coefficients C;
+  typedef std::array<FT, 3> Line;
+  const K::Iso_rectangle_2 box(KPoint(0, 0), KPoint(4, 4));
+  auto arc = [&](const C& c) {
+    std::vector<AV::Bisector_conic_backend<K>::Curve_or_point> parts;
+    backend.clip_to_box(c, box, std::back_inserter(parts));
+    EXPECT_EQ(parts.size(), 1u);
+    return boost::get<Arc>(parts.at(0));
+  };
+  const FT d(1, 1000), e(1, 100);
+  struct Case {
+    C conic;
+    Line line;
+    bool meets, told; // (told: by the enclosures)
+  };
+  const C straight = {{0, 0, 0, -1, 3, FT(-1, 2)}}; // y = (x + 1/2) / 3, across the box
+  const C circle = {{1, 0, 1, -4, 20, -17}};        // (x - 2)^2 + (y + 10)^2 = 121, y in [0.81, 1]
+  const Line tangent = {{FT(913, 10000), 1, FT(-12284, 10000)}}; // near it at x = 3
+  const std::vector<Case> cases = {
+      {straight, {{-1, 3, FT(-1, 2) + d}}, false, true}, // parallel, on either side
+      {straight, {{-1, 3, FT(-1, 2) - d}}, false, true},
+      {straight, {{-1, FT(3) + d, FT(2) - (FT(3) + d) * FT(5, 6)}}, true, true}, // turned about (2, 5/6)
+      {circle, {{tangent[0], 1, tangent[2] - d}}, false, true}, // above the arc: misses it
+      {circle, {{tangent[0], 1, tangent[2] + e}}, true, false}, // lower: crosses it twice
+  };
+  auto no_conic = []() -> const std::array<FT, 6>& {
+    ADD_FAILURE() << "the bisector backend asked for the conic";
+    static const std::array<FT, 6> none{};
+    return none;
+  };
+  for (const Case& c : cases) {
+    const Arc a = arc(c.conic);
+    std::array<CGAL::Interval_nt<>, 3> approx;
+    for (int i = 0; i < 3; ++i) approx[i] = CGAL::Interval_nt<>(CGAL::to_interval(c.line[i]));
+    int asked = 0;
+    auto line = [&]() -> const Line& { ++asked; return c.line; };
+    AV::Bisector_conic_filter::set_exact_only(true);
+    EXPECT_EQ(backend.line_meets_interior(approx, line, a, no_conic), c.meets);
+    AV::Bisector_conic_filter::set_exact_only(false);
+    asked = 0;
+    EXPECT_EQ(backend.line_meets_interior(approx, line, a, no_conic), c.meets);
+    EXPECT_EQ(asked == 0, c.told) << "line " << c.line[0] << " " << c.line[1] << " " << c.line[2];
+  }
+}
+
 // A Voronoi vertex of three sites, made as a crossing of the bisectors of (0, 1) and (1, 2),
 // lies on the bisector of (0, 2), their sum: its sign there is zero without the exact path,
 // and the exact path agrees.

@@ -163,14 +163,17 @@ public:
    * (tangency included)? Along a vertical segment the line is linear; otherwise the candidates
    * are the roots of the resultant of cv's support and the line in the open x-range of cv, and
    * a candidate is a meeting point iff cv and the line have the same y there. Most lines keep
-   * away from the arc: the enclosures `approx` (of a positive multiple of line()) tell that
-   * first, and then line() is not called.
+   * away from the arc, and most others cross it once: the enclosures `approx` (of a positive
+   * multiple of line()) tell that first, the second by opposite signs at the ends, and then
+   * line() is not called.
    */
   template <class LineFunction, class ConicFunction> // (cv's support is at hand)
   bool line_meets_interior(const std::array<Interval_nt<>, 3>& approx, const LineFunction& line,
                            const X_monotone_curve_2& cv, const ConicFunction&) const {
-    if (!cv.is_vertical() && !Bisector_conic_filter::exact_only() && line_keeps_sign_on(approx, cv))
-      return false;
+    if (!Bisector_conic_filter::exact_only()) {
+      if (line_sign_at(approx, cv.left()) * line_sign_at(approx, cv.right()) < 0) return true;
+      if (!cv.is_vertical() && line_keeps_sign_on(approx, cv)) return false;
+    }
     const std::array<FT, 3>& l = line();
     const Conic_coefficients lin = {FT(0), FT(0), FT(0), l[0], l[1], l[2]};
     if (cv.is_vertical()) {
@@ -198,23 +201,50 @@ public:
 private:
   typedef typename Arr_traits::Conic_2 Conic_2;
 
+  // The sign of a x + b y + c at p, (a, b, c) in the intervals l, where its enclosure tells
+  // it; else ZERO.
+  static Sign line_sign_at(const std::array<Interval_nt<>, 3>& l, const Point_2& p) {
+    typedef internal::Fast_interval I;
+    const internal::Upward_rounding upward;
+    const I v = internal::fast(l[0]) * internal::fast(p.x_interval()) +
+                internal::fast(l[1]) * internal::fast(p.y_interval()) + internal::fast(l[2]);
+    return v.inf() > 0 ? POSITIVE : v.sup() < 0 ? NEGATIVE : ZERO;
+  }
+
   // Whether a x + b y + c, with (a, b, c) in the intervals l, certainly has one sign, not
   // zero, on the whole non-vertical arc cv: it has one on the enclosure of cv over each piece
   // of its x-range (the pieces halved where one does not tell, down to 64 of them), and then
-  // the same on all, the arc being connected.
+  // the same on all, the arc being connected. A line nearly parallel to the arc, as a wedge's
+  // side is to a Voronoi arc, is told by the mean value form on the piece: the value at its
+  // middle m plus (a + b y'(X)) (X - m), with y' = -F_x / F_y over the piece's enclosure
+  // (F = 0 the support, y' defined where that enclosure of F_y excludes 0). Without it the
+  // pieces shrink to the line's distance: 8 a test on the arcs of a mesh's sites, 2 with it.
   static bool line_keeps_sign_on(const std::array<Interval_nt<>, 3>& l, const X_monotone_curve_2& cv) {
     typedef internal::Fast_interval I;
     const internal::Upward_rounding upward; // for all the enclosures
     const I a = internal::fast(l[0]), b = internal::fast(l[1]), c = internal::fast(l[2]);
+    const Conic_2& f = *cv.support(); // (its intervals are scaled alike: the quotient is not)
+    const I fa = internal::fast(f.interval(0)), fb = internal::fast(f.interval(1)),
+            fc = internal::fast(f.interval(2)), fd = internal::fast(f.interval(3)),
+            fe = internal::fast(f.interval(4));
+    const double inside_from = cv.left().x_interval().sup(), inside_to = cv.right().x_interval().inf();
+    auto one_sign = [](const I& v) { return v.inf() > 0 || v.sup() < 0; };
     boost::container::small_vector<std::pair<double, double>, 8> todo = {
         {cv.left().x_interval().inf(), cv.right().x_interval().sup()}};
     int budget = 64;
     while (!todo.empty()) {
       const std::pair<double, double> x = todo.back();
       todo.pop_back();
-      const I X(x.first, x.second), v = a * X + b * cv.y().upward_at(X) + c;
-      if (v.inf() > 0 || v.sup() < 0) continue;
+      const I X(x.first, x.second), Y = cv.y().upward_at(X);
+      if (one_sign(a * X + b * Y + c)) continue;
       const double m = x.first / 2 + x.second / 2; // (the halves cover the piece exactly)
+      if (m > inside_from && m < inside_to) { // (y(m) is then a point of the arc)
+        const I fy = fb * X + 2 * fc * Y + fe;
+        if (one_sign(fy)) {
+          const I M(m), slope = a - b * ((2 * fa * X + fb * Y + fd) / fy);
+          if (one_sign(a * M + b * cv.y().upward_at(M) + c + slope * (X - M))) continue;
+        }
+      }
       if (--budget <= 0 || !(x.first < m && m < x.second)) return false;
       todo.push_back({m, x.second});
       todo.push_back({x.first, m});
