@@ -7,10 +7,11 @@
 // Grid_metric): turning, isotropic, constant anisotropic (the last two: bisectors are lines).
 // Sites lie in the unit square (coordinates and metric entries on a 2^-20 grid, see
 // site_sets.h), the diagram is computed in the unit square.
-// Prints one line per N: input, n, backend, seconds, V, E, F, orphans; for loose also the mean
+// Prints one line per N: input, n, backend, seconds, V, E, F, orphans, the time of the wedge
+// report (Definition 3 on every arc and vertex, as in avd's summary); for loose also the mean
 // time of the last tenth of the insertions (into a diagram of 0.9n-n sites), and the faces
 // searched and bisectors inserted per insertion. The filter failures are those of the
-// bisector backend (its decisions left to the exact path).
+// bisector backend (its decisions left to the exact path) in the construction.
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/Algebraic_segment_backend.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
@@ -33,11 +34,16 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 template <class Diagram>
 void print(const std::string& input, const std::string& order, const std::string& method,
            const Diagram& d, const char* name, double sec) {
+  const std::size_t failures = CGAL::Anisotropic_Voronoi_2::Bisector_conic_filter::failures();
+  const Clock::time_point t = Clock::now();
+  const auto wedges = d.wedge_report(); // (what avd's summary asks for)
+  const double report = since(t);
   std::cout << input << " " << order << " " << method << " n=" << d.sites().size() << " " << name
             << " " << sec << " s  V " << d.arrangement().number_of_vertices() << " E "
             << d.arrangement().number_of_edges() << " F " << d.arrangement().number_of_faces()
-            << " orphans " << d.orphans().size() << "  filter failures "
-            << CGAL::Anisotropic_Voronoi_2::Bisector_conic_filter::failures();
+            << " orphans " << wedges.orphans.size() << "  wedge report " << report * 1e3
+            << " ms (" << wedges.unwedged_arcs.size() << " unwedged arcs)  filter failures "
+            << failures;
 }
 
 std::vector<CGAL::Anisotropic_site_2<K>> sites(const std::string& input, int n) {
