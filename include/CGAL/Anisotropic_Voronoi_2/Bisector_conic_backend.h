@@ -6,6 +6,7 @@
 #include <CGAL/Anisotropic_Voronoi_2/Bisector_conic_traits_2.h>
 #include <CGAL/Anisotropic_Voronoi_2/exceptions.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/integer_conic.h>
+#include <CGAL/Anisotropic_Voronoi_2/internal/Linear_form_2.h>
 
 #include <boost/container/small_vector.hpp>
 #include <boost/variant.hpp>
@@ -171,7 +172,10 @@ public:
   bool line_meets_interior(const std::array<Interval_nt<>, 3>& approx, const LineFunction& line,
                            const X_monotone_curve_2& cv, const ConicFunction&) const {
     if (!Bisector_conic_filter::exact_only()) {
-      if (line_sign_at(approx, cv.left()) * line_sign_at(approx, cv.right()) < 0) return true;
+      auto end_sign = [&approx](const Point_2& p) {
+        return internal::sign_on_box(approx, {{p.x_interval(), p.y_interval()}});
+      };
+      if (end_sign(cv.left()) * end_sign(cv.right()) < 0) return true;
       if (!cv.is_vertical() && line_keeps_sign_on(approx, cv)) return false;
     }
     const std::array<FT, 3>& l = line();
@@ -200,16 +204,6 @@ public:
 
 private:
   typedef typename Arr_traits::Conic_2 Conic_2;
-
-  // The sign of a x + b y + c at p, (a, b, c) in the intervals l, where its enclosure tells
-  // it; else ZERO.
-  static Sign line_sign_at(const std::array<Interval_nt<>, 3>& l, const Point_2& p) {
-    typedef internal::Fast_interval I;
-    const internal::Upward_rounding upward;
-    const I v = internal::fast(l[0]) * internal::fast(p.x_interval()) +
-                internal::fast(l[1]) * internal::fast(p.y_interval()) + internal::fast(l[2]);
-    return v.inf() > 0 ? POSITIVE : v.sup() < 0 ? NEGATIVE : ZERO;
-  }
 
   // Whether a x + b y + c, with (a, b, c) in the intervals l, certainly has one sign, not
   // zero, on the whole non-vertical arc cv: it has one on the enclosure of cv over each piece

@@ -6,6 +6,7 @@
 #ifndef CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LINEAR_FORM_2_H
 #define CGAL_ANISOTROPIC_VORONOI_2_INTERNAL_LINEAR_FORM_2_H
 
+#include <CGAL/Anisotropic_Voronoi_2/internal/Upward_rounding.h>
 #include <CGAL/Anisotropic_Voronoi_2/internal/to_interval.h>
 #include <CGAL/Interval_nt.h>
 
@@ -14,6 +15,15 @@
 namespace CGAL {
 namespace Anisotropic_Voronoi_2 {
 namespace internal {
+
+/// The sign of a x + b y + c, (a, b, c) in the intervals l, on the whole box if the
+/// enclosures tell it, else ZERO.
+inline Sign sign_on_box(const std::array<Interval_nt<>, 3>& l,
+                        const std::array<Interval_nt<>, 2>& box) {
+  const Upward_rounding upward;
+  const Fast_interval r = fast(l[0]) * fast(box[0]) + fast(l[1]) * fast(box[1]) + fast(l[2]);
+  return r.inf() > 0 ? POSITIVE : r.sup() < 0 ? NEGATIVE : ZERO;
+}
 
 template <class FT>
 class Linear_form_2 {
@@ -35,9 +45,8 @@ public:
   template <class Backend>
   Sign sign_at(const Backend& backend, const typename Backend::Point_2& p,
                const std::array<Interval_nt<>, 2>& box) const {
-    const Interval_nt<> r = approx_[0] * box[0] + approx_[1] * box[1] + approx_[2];
-    if (r.inf() > 0) return POSITIVE;
-    if (r.sup() < 0) return NEGATIVE;
+    const Sign s = sign_on_box(approx_, box);
+    if (s != ZERO) return s;
     return backend.sign_at({{FT(0), FT(0), FT(0), exact_[0], exact_[1], exact_[2]}}, p);
   }
 

@@ -63,10 +63,7 @@ public:
 
   /// The sign of form k on the whole of `box` if the enclosures tell it, else ZERO.
   Sign sign_on(int k, const std::array<Interval_nt<>, 2>& box) const {
-    const Upward_rounding upward;
-    const Form_intervals& l = approx_[k];
-    const Fast_interval r = fast(l[0]) * fast(box[0]) + fast(l[1]) * fast(box[1]) + fast(l[2]);
-    return r.inf() > 0 ? POSITIVE : r.sup() < 0 ? NEGATIVE : ZERO;
+    return sign_on_box(approx_[k], box);
   }
 
   /// Is p inside the open wedge?
