@@ -103,20 +103,23 @@ public:
   std::vector<std::size_t> owners(Face_const_handle f) const {
     return has_owner(f) ? std::vector<std::size_t>{owner(f)} : std::vector<std::size_t>{};
   }
+  // (one allocation each: the reports ask for the owners of every arc and vertex)
   std::vector<std::size_t> owners(Halfedge_const_handle h) const {
     std::vector<std::size_t> r;
+    r.reserve(2);
     for (Face_const_handle f : {h->face(), h->twin()->face()})
       if (has_owner(f)) r.push_back(owner(f));
-    return sorted_unique(r);
+    return sorted_unique(std::move(r));
   }
   std::vector<std::size_t> owners(Vertex_const_handle v) const {
-    std::vector<std::size_t> r;
     if (v->is_isolated()) return owners(v->face());
+    std::vector<std::size_t> r;
+    r.reserve(v->degree());
     auto c = v->incident_halfedges(), start = c;
     do {
       if (has_owner(c->face())) r.push_back(owner(c->face()));
     } while (++c != start);
-    return sorted_unique(r);
+    return sorted_unique(std::move(r));
   }
 
   /// Faces inside the box (the Voronoi 2-faces).
@@ -383,12 +386,25 @@ protected:
 
 private:
   // A face is home to its site if it contains it (or, for a site on the boundary of its cell,
-  // has it on its boundary).
+  // has it on its boundary). Every site has one: d_i vanishes only at the site, so no other
+  // paraboloid is below there (and the loose diagram keeps a face there, Section 7). The one
+  // face of a site that owns one is therefore home; only the sites of several faces are
+  // located (a location cost a site as much as a fortieth of its loose insertion).
   const std::set<Face_const_handle>& home_faces() const {
     if (!home_) {
       home_.emplace();
+      std::vector<std::size_t> faces(sites_.size(), 0);
+      std::vector<Face_const_handle> last(sites_.size());
+      for (auto f = arr_->faces_begin(); f != arr_->faces_end(); ++f)
+        if (has_owner(f)) {
+          ++faces[owner(f)];
+          last[owner(f)] = f;
+        }
       for (std::size_t i = 0; i < sites_.size(); ++i)
-        for (Face_const_handle f : faces_at_site(i)) home_->insert(f);
+        if (faces[i] == 1)
+          home_->insert(last[i]);
+        else
+          for (Face_const_handle f : faces_at_site(i)) home_->insert(f);
     }
     return *home_;
   }
