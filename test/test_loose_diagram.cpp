@@ -373,6 +373,41 @@ TEST(Loose, BadInsertionsLeaveTheDiagramUnchanged) {
   expect_loose_definition(d);
 }
 
+TEST(Loose, EveryDuplicateIsCaughtWhereverTheInsertionStarts) {
+  // The check reads the owners of the faces where the new site lands. For every site (copied
+  // from a true diagram or inserted, inside the box, on a side, at a corner): located from
+  // the last site, from its own cell, from another's, and from the face it lies in.
+  std::vector<Site> s = AV::random_sites<K>(10, 21, 10);
+  s.push_back(Site(Point(0, FT(1, 3)), Metric(FT(2), FT(0), FT(1))));
+  s.push_back(Site(Point(1, 1), Metric()));
+  const Diagram t(s.begin(), s.begin() + 4, unit);
+  Loose d(t);
+  for (std::size_t i = 4; i < s.size(); ++i) d.insert(s[i]);
+  const auto before = signature(d);
+  const std::string n = std::to_string(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Site twin(s[i].point, Metric(FT(5), FT(1), FT(1)));
+    auto expect_duplicate = [&](const char* how, auto insert) {
+      try {
+        insert();
+        ADD_FAILURE() << "a duplicate of site " << i << " accepted, " << how;
+      } catch (const AV::Duplicate_site_error& e) {
+        EXPECT_NE(std::string(e.what()).find("sites " + std::to_string(i) + " and " + n),
+                  std::string::npos) << e.what();
+      }
+    };
+    expect_duplicate("located", [&] { d.insert(twin); });
+    expect_duplicate("near itself", [&] { d.insert(twin, std::vector<std::size_t>{i}); });
+    expect_duplicate("near another", [&] { d.insert(twin, std::vector<std::size_t>{(i + 3) % s.size()}); });
+    boost::optional<Loose::Face_const_handle> face;
+    d.locate_near(s[i].point, {i}, &face);
+    EXPECT_EQ(bool(face), i < s.size() - 2) << i; // (those on the box are on its edges)
+    if (face) expect_duplicate("in its face", [&] { d.insert(twin, *face); });
+  }
+  EXPECT_EQ(d.sites().size(), s.size());
+  EXPECT_EQ(signature(d), before);
+}
+
 TEST(Loose, InsertionLeavesTheRoundingModeAsItFoundIt) {
   // An insertion rounds upward throughout (for its filters) and restores the caller's mode,
   // also when it throws; the diagram does not depend on that mode.

@@ -53,8 +53,9 @@ private:
     : Base(box_of(sites, box)) {
     std::map<Point_2, std::size_t> taken;
     for (std::size_t i = 0; i < sites.size(); ++i) {
-      this->check_new_site(sites[i], i, taken);
-      taken.emplace(sites[i].point, i);
+      this->check_in_box(sites[i], i);
+      const auto ins = taken.emplace(sites[i].point, i);
+      if (!ins.second) this->throw_duplicate(ins.first->second, i);
     }
     this->sites_ = std::move(sites);
     const Anisotropic_Voronoi_2::internal::Cell_bounds<K> bounds(this->sites_, this->box_);

@@ -109,10 +109,7 @@ public:
     Copy_owners copy;
     CGAL::overlay(d.arrangement(), empty, *this->arr_, copy);
     this->sites_ = d.sites();
-    for (std::size_t i = 0; i < this->sites_.size(); ++i) {
-      taken_.emplace(this->sites_[i].point, i);
-      squared_distances_.push_back(squared_distance(this->sites_[i]));
-    }
+    for (const Site_2& s : this->sites_) squared_distances_.push_back(squared_distance(s));
     attach();
     for (std::size_t i = 0; i < this->sites_.size(); ++i)
       observer_.add_anchor(this->arr_->non_const_handle(this->faces_at_site(i).at(0)));
@@ -366,7 +363,7 @@ private:
     // (clipping margins), never decides.
     const Anisotropic_Voronoi_2::internal::Upward_rounding_if<Backend::any_rounding_mode> upward;
     const std::size_t n = this->sites_.size();
-    this->check_new_site(s, n, taken_);
+    this->check_in_box(s, n);
     new_bisectors_.clear();
     observer_.created.clear();
     new_squared_distance_ = squared_distance(s);
@@ -390,6 +387,10 @@ private:
     Edge_boxes boxes; // (steps 1 and 2 ask for most of them twice)
     Face_set holding;
     for (Face_handle g : faces_at(s, hint, near_start)) {
+      // A site at the point of s would own one of these: its point is inside its own cell
+      // (d_u vanishes there only), and a loose diagram keeps a face of u there (Section 7).
+      if (this->has_owner(g) && this->sites_[this->owner(g)].point == s.point)
+        this->throw_duplicate(this->owner(g), n);
       holding.insert(g);
       if (searched.insert(g).second) queue.push_back(g);
     }
@@ -505,7 +506,6 @@ private:
 
     this->sites_.push_back(s);
     squared_distances_.push_back(new_squared_distance_);
-    taken_.emplace(s.point, n);
     bisectors_.merge(new_bisectors_); // now of a site (new keys: every node moves)
     forget_dead_bisectors();
     stats_.cached_bisectors = bisectors_.size();
@@ -1163,7 +1163,6 @@ private:
     return r;
   }
 
-  std::map<Point_2, std::size_t> taken_;
   // The sites' polynomials d^2 (their paraboloids), and that of the site being inserted: a
   // site's bisectors are their differences.
   std::vector<Squared_distance> squared_distances_;

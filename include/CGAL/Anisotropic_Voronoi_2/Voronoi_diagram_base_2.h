@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -359,15 +358,15 @@ protected:
     return r;
   }
 
-  /// Throws unless a site with index i could join the diagram (inside the box, not at the point
-  /// of another site: `taken` holds the points of the others).
-  void check_new_site(const Site_2& s, std::size_t i, const std::map<Point_2, std::size_t>& taken) const {
+  /// Throws unless site i lies in the box.
+  void check_in_box(const Site_2& s, std::size_t i) const {
     if (box_.has_on_unbounded_side(s.point))
       throw Invalid_site_error("site " + std::to_string(i) + " lies outside the box");
-    const auto it = taken.find(s.point);
-    if (it != taken.end())
-      throw Duplicate_site_error("sites " + std::to_string(it->second) + " and " +
-                                 std::to_string(i) + " are at the same point");
+  }
+  /// For site i at the point of site j.
+  [[noreturn]] static void throw_duplicate(std::size_t j, std::size_t i) {
+    throw Duplicate_site_error("sites " + std::to_string(j) + " and " + std::to_string(i) +
+                               " are at the same point");
   }
 
   /// Forget what was derived from the arrangement (after it changed).
