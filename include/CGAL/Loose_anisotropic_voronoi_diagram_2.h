@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -287,7 +286,8 @@ private:
     std::vector<Halfedge_handle> fresh;
     Set<Vertex_handle> created; // the vertices created since it was last cleared
     std::vector<Face_handle> anchor;                           // by site
-    std::map<const void*, std::vector<std::size_t>> anchored; // the sites a face is anchor of
+    // the sites a face is anchor of (hashed: looked up a few times an insertion; mostly one)
+    std::unordered_map<const void*, Small<std::size_t, 1>> anchored;
     void add_anchor(Face_handle f) { // of the next site
       anchor.push_back(f);
       anchored[&*f].push_back(anchor.size() - 1);
@@ -302,7 +302,7 @@ private:
         if (faces && faces->erase(f2)) faces->insert(f1);
       const auto it = anchored.find(&*f2); // f1 remains, f2 is deleted
       if (it == anchored.end()) return;
-      const std::vector<std::size_t> moving = std::move(it->second);
+      const Small<std::size_t, 1> moving = std::move(it->second);
       anchored.erase(it);
       for (std::size_t i : moving) move_anchor(i, f1);
     }
@@ -1087,7 +1087,8 @@ private:
   void reanchor(Face_handle g) {
     const auto it = observer_.anchored.find(&*g);
     if (it == observer_.anchored.end()) return;
-    std::vector<std::size_t> stay;
+    Small<std::size_t, 1> stay;
+    Small<std::pair<std::size_t, Face_handle>, 1> moves; // (made after it: they may rehash)
     for (std::size_t i : it->second) {
       boost::optional<Face_handle> to;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
@@ -1095,10 +1096,11 @@ private:
         if (!to && this->has_owner(n) && this->owner(n) == i) to = n;
       });
       if (!to) stay.push_back(i);
-      else observer_.move_anchor(i, *to);
+      else moves.emplace_back(i, *to);
     }
     if (stay.empty()) observer_.anchored.erase(it);
     else it->second = stay;
+    for (const auto& m : moves) observer_.move_anchor(m.first, m.second);
   }
 
   bool has_one_owner(Halfedge_handle h) const {
