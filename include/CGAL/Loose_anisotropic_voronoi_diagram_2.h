@@ -1088,7 +1088,7 @@ private:
     const auto it = observer_.anchored.find(&*g);
     if (it == observer_.anchored.end()) return;
     Small<std::size_t, 1> stay;
-    Small<std::pair<std::size_t, Face_handle>, 1> moves; // (made after it: they may rehash)
+    Small<std::pair<std::size_t, Face_handle>, 1> moves; // (made after `it`: they may rehash)
     for (std::size_t i : it->second) {
       boost::optional<Face_handle> to;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
