@@ -408,6 +408,39 @@ TEST(Loose, EveryDuplicateIsCaughtWhereverTheInsertionStarts) {
   EXPECT_EQ(signature(d), before);
 }
 
+TEST(Loose, AHintThatDoesNotHoldTheSiteIsRefusedWherePreconditionsAreOn) {
+#if defined(NDEBUG) || defined(CGAL_NO_PRECONDITIONS)
+  GTEST_SKIP() << "preconditions are off in this build";
+#else
+  // The insertion trusts its hint (duplicates are looked for among the hint's owners): one
+  // whose closure does not hold s is a precondition failure, before anything changes. The
+  // twin of site 2 lies inside one face, of site 2; every other face is a wrong hint.
+  const std::vector<Site> s = AV::random_sites<K>(8, 31, 10);
+  Loose d(unit);
+  for (const Site& v : s) d.insert(v);
+  const auto before = signature(d);
+  const Site twin(s[2].point, Metric(FT(3), FT(1), FT(2)));
+  boost::optional<Loose::Face_const_handle> home;
+  d.locate_near(twin.point, {2}, &home);
+  ASSERT_TRUE(bool(home));
+  EXPECT_THROW(d.insert(twin, *home), AV::Duplicate_site_error); // (the right hint)
+  int wrong = 0;
+  for (auto f = d.arrangement().faces_begin(); f != d.arrangement().faces_end(); ++f)
+    if (!f->is_unbounded() && Loose::Face_const_handle(f) != *home) {
+      ++wrong;
+      EXPECT_THROW(d.insert(twin, f), CGAL::Precondition_exception);
+    }
+  EXPECT_GE(wrong, 7);
+  EXPECT_EQ(d.sites().size(), s.size());
+  EXPECT_EQ(signature(d), before);
+  // A hint holding s on its boundary is right: the one face of a box with one site, for a
+  // site at a corner.
+  Loose one(unit);
+  one.insert(s[0]);
+  EXPECT_EQ(one.insert(Site(Point(0, 0), Metric()), one.face_of(0)), 1u);
+#endif
+}
+
 TEST(Loose, InsertionLeavesTheRoundingModeAsItFoundIt) {
   // An insertion rounds upward throughout (for its filters) and restores the caller's mode,
   // also when it throws; the diagram does not depend on that mode.

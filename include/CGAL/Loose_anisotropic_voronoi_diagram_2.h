@@ -148,6 +148,8 @@ public:
 
   /// The same, when the face that contains s (in its interior or on its boundary) is known,
   /// as a mesher knows it; the point location is then skipped.
+  /// \pre the closure of `hint` contains s (checked unless preconditions are off: a wrong
+  /// hint would give s a face elsewhere, and its duplicate check looks at the hint alone).
   std::size_t insert(const Site_2& s, Face_const_handle hint) { return insert_from(s, hint, {}); }
 
   /// The same, when s lies in or beside the faces of the sites `near`, as for locate_near()
@@ -386,6 +388,9 @@ private:
     const Local_point_location near_start(*this->arr_, start, *this->pl_, &stats_.walks);
     Edge_boxes boxes; // (steps 1 and 2 ask for most of them twice)
     Face_set holding;
+    // (the rest trusts the hint, the duplicate check below included)
+    CGAL_precondition_msg(!hint || (*hint)->is_unbounded() || holds(*hint, s.point),
+                          "insert(s, hint): the hint face does not contain s in its closure");
     for (Face_handle g : faces_at(s, hint, near_start)) {
       // A site at the point of s would own one of these: its point is inside its own cell
       // (d_u vanishes there only), and a loose diagram keeps a face of u there (Section 7).
@@ -526,6 +531,13 @@ private:
     for (Face_const_handle f : around)
       if (!f->is_unbounded()) r.push_back(this->arr_->non_const_handle(f));
     return r;
+  }
+
+  // Whether the closure of the bounded face f contains p (located from f).
+  bool holds(Face_const_handle f, const Point_2& p) const {
+    const Face_set from{this->arr_->non_const_handle(f)};
+    const auto around = this->faces_around(p, Local_point_location(*this->arr_, from, *this->pl_));
+    return std::find(around.begin(), around.end(), f) != around.end();
   }
 
   template <class F>
