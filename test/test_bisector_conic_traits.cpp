@@ -6,6 +6,8 @@
 #include <CGAL/Anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Loose_anisotropic_voronoi_diagram_2.h>
 #include <CGAL/Arrangement_2.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/intersections.h>
 
 #include <gtest/gtest.h>
 
@@ -285,6 +287,50 @@ TEST(BisectorConicTraits, IntersectCrossingAndTangency) {
     }
   }
   EXPECT_EQ(found, 1);
+}
+
+TEST(BisectorConicTraits, LinesCrossWhereExactSegmentsDo) {
+  // Two lines cross at a rational x (Cramer's rule, no resultant polynomial): against CGAL's
+  // exact segments, for random segments with ends on a grid of quarters, each also against
+  // a parallel copy of the other (shifted up by a quarter) and against one that shares an end.
+  typedef CGAL::Simple_cartesian<Q> EK;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> c(-8, 8);
+  int crossing_pairs = 0, apart = 0, parallel = 0;
+  for (int i = 0; i < 300; ++i) {
+    Q v[8];
+    for (Q& q : v) q = Q(c(rng), 4);
+    if (v[0] == v[2] || v[4] == v[6]) continue; // (vertical: another branch of intersect)
+    auto check = [&](const Q* a, const Q* b) {
+      const EK::Segment_2 s(EK::Point_2(a[0], a[1]), EK::Point_2(a[2], a[3])),
+          t(EK::Point_2(b[0], b[1]), EK::Point_2(b[2], b[3]));
+      if (s.supporting_line() == t.supporting_line() ||
+          s.supporting_line() == t.supporting_line().opposite())
+        return; // (one support: an overlap, another branch)
+      const auto xs = intersections(segment(a[0], a[1], a[2], a[3]), segment(b[0], b[1], b[2], b[3]));
+      const auto r = CGAL::intersection(s, t);
+      if (!r) {
+        EXPECT_TRUE(xs.empty()) << i;
+        ++apart;
+        return;
+      }
+      const EK::Point_2& p = boost::get<EK::Point_2>(*r);
+      ASSERT_EQ(xs.size(), 1u) << i;
+      EXPECT_TRUE(eq(pt(crossing(xs[0])), rational(p.x(), p.y()))) << i;
+      EXPECT_EQ(crossing(xs[0]).second, 1u) << i;
+      ++crossing_pairs;
+    };
+    check(v, v + 4);
+    const Q copy[4] = {v[0], v[1] + Q(1, 4), v[2], v[3] + Q(1, 4)};
+    const int before = apart;
+    check(v, copy);
+    parallel += apart - before;
+    const Q shared[4] = {v[2], v[3], v[4], v[5]};
+    if (v[2] != v[4]) check(v, shared);
+  }
+  EXPECT_GT(crossing_pairs, 100);
+  EXPECT_GT(apart, 100);
+  EXPECT_GT(parallel, 100);
 }
 
 TEST(BisectorConicTraits, VerticalSegments) {

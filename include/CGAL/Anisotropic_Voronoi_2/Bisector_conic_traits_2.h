@@ -400,29 +400,39 @@ private:
                                                                            : c2.right().x();
     if (cmp(lo, hi) == LARGER) return oi;
     const Conic_2 &f = *c1.support(), &g = *c2.support();
-    // The resultant in intervals first; exactly if that cannot isolate its roots, or if it
-    // is linear (two lines: a rational root, on which later predicates are cheaper).
     std::vector<std::pair<Algebraic_x, int>> roots;
-    auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
-    const std::vector<Interval> ri = internal::bisector_conic::resultant_y_interval(f, g);
-    // An end of one arc on the other curve (a common end, a Voronoi vertex that the zone
-    // traversal meets again through another bisector) is a common point: its x is a root.
-    auto known = [&](double a, double b) -> const Algebraic_x* {
-      for (const X_monotone_curve_2* c : {&c1, &c2}) {
-        const X_monotone_curve_2& o = c == &c1 ? c2 : c1;
-        for (const Point_2* e : {&c->left(), &c->right()}) {
-          const Algebraic_x& x = e->x();
-          if (x.interval.sup() < a || x.interval.inf() > b) continue;
-          if ((e->is_identical(o.left()) || e->is_identical(o.right()) || e->vanishes(*o.support())) &&
-              internal::bisector_conic::is_the_root_in(ri, a, b, x))
-            return &x;
-        }
+    if (f.is_line() && g.is_line()) { // (one rational x, without a polynomial)
+      const std::array<Integer, 2> r = internal::bisector_conic::resultant_y_of_lines(f, g);
+      if (!internal::bisector_conic::is_zero(r[0])) {
+        const Algebraic_x x(Rational(-r[1], r[0]));
+        if (cmp(x, lo) != SMALLER && cmp(x, hi) != LARGER) roots.emplace_back(x, 1);
+      } else if (internal::bisector_conic::is_zero(r[1])) {
+        throw Backend_error("bisector conic traits: curves with a common component");
       }
-      return nullptr;
-    };
-    if (ri.size() <= 2 ||
-        !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots, known))
-      roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
+    } else {
+      // The resultant in intervals first; exactly if that cannot isolate its roots, or if it
+      // is linear (a line and a graph: a rational root, on which later predicates are cheaper).
+      auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
+      const std::vector<Interval> ri = internal::bisector_conic::resultant_y_interval(f, g);
+      // An end of one arc on the other curve (a common end, a Voronoi vertex that the zone
+      // traversal meets again through another bisector) is a common point: its x is a root.
+      auto known = [&](double a, double b) -> const Algebraic_x* {
+        for (const X_monotone_curve_2* c : {&c1, &c2}) {
+          const X_monotone_curve_2& o = c == &c1 ? c2 : c1;
+          for (const Point_2* e : {&c->left(), &c->right()}) {
+            const Algebraic_x& x = e->x();
+            if (x.interval.sup() < a || x.interval.inf() > b) continue;
+            if ((e->is_identical(o.left()) || e->is_identical(o.right()) || e->vanishes(*o.support())) &&
+                internal::bisector_conic::is_the_root_in(ri, a, b, x))
+              return &x;
+          }
+        }
+        return nullptr;
+      };
+      if (ri.size() <= 2 ||
+          !internal::bisector_conic::certified_roots(ri, lo, hi, make, roots, known))
+        roots = internal::bisector_conic::real_roots(meeting_polynomial(c1, c2), lo, hi);
+    }
     for (const auto& r : roots) {
       Algebraic_x x = r.first;
       // (a bracket too wide for the branches is narrowed with the exact resultant first:

@@ -191,6 +191,8 @@ public:
   bool operator==(const Conic_2& o) const { return k_ == o.k_; }
   bool operator!=(const Conic_2& o) const { return !(*this == o); }
 
+  /// Whether the curve is a line (a = b = c = 0).
+  bool is_line() const { return is_zero(k_[0]) && is_zero(k_[1]) && is_zero(k_[2]); }
   /// 2 if c != 0, 1 if the curve is a graph y = -y0/y1 (c = 0), 0 if only vertical lines.
   int degree_in_y() const {
     if (!is_zero(k_[2])) return 2;
@@ -429,6 +431,18 @@ inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
     return Polynomial_1(r.begin(), r.end());
   }
   return resultant_y(m, n, Polynomial_1(f.y2()), f.y1(), f.y0(), Polynomial_1(g.y2()), g.y1(), g.y0());
+}
+/// For two lines that are not vertical (f, g: d x + e y + f, e != 0), their resultant
+/// (e_f d_g - d_f e_g) x + e_f f_g - f_f e_g as {x coefficient, constant}: they cross at
+/// x = -constant / x coefficient (Cramer's rule), and are parallel where that is zero.
+inline std::array<Integer, 2> resultant_y_of_lines(const Conic_2& f, const Conic_2& g) {
+  CGAL_precondition(f.is_line() && g.is_line() && !is_zero(f[4]) && !is_zero(g[4]));
+  std::array<Integer, 2> r; // (of their own representations, written in place)
+  mpz_mul(r[0].mpz(), f[4].mpz(), g[3].mpz());
+  mpz_submul(r[0].mpz(), f[3].mpz(), g[4].mpz());
+  mpz_mul(r[1].mpz(), f[4].mpz(), g[5].mpz());
+  mpz_submul(r[1].mpz(), f[5].mpz(), g[4].mpz());
+  return r;
 }
 /// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty),
 /// without the leading coefficients that are exactly zero (those of the exact resultant).
