@@ -411,7 +411,7 @@ private:
       }
     } else {
       // The resultant in intervals first; exactly if that cannot isolate its roots, or if it
-      // is linear (a line and a graph: a rational root, on which later predicates are cheaper).
+      // is linear (a rational root, on which later predicates are cheaper).
       auto make = [&](double a, double b, Sign s) { return Algebraic_x(c1.support(), c2.support(), a, b, s); };
       const std::vector<Interval> ri = internal::bisector_conic::resultant_y_interval(f, g);
       // An end of one arc on the other curve (a common end, a Voronoi vertex that the zone
