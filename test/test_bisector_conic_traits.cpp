@@ -291,8 +291,9 @@ TEST(BisectorConicTraits, IntersectCrossingAndTangency) {
 
 TEST(BisectorConicTraits, LinesCrossWhereExactSegmentsDo) {
   // Two lines cross at a rational x (Cramer's rule, no resultant polynomial): against CGAL's
-  // exact segments, for random segments with ends on a grid of quarters, each also against
-  // a parallel copy of the other (shifted up by a quarter) and against one that shares an end.
+  // exact segments, for random pairs of segments with ends on a grid of quarters; the first
+  // of each pair also against a parallel copy of itself (shifted up by a quarter) and against
+  // the segment from its second end to the other's first end.
   typedef CGAL::Simple_cartesian<Q> EK;
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> c(-8, 8);
