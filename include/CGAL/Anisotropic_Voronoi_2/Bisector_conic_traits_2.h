@@ -234,6 +234,11 @@ private:
     return internal::bisector_conic::compare(a, b);
   }
 
+  // (distinct supports never share a component, see rational_lines(): a fault of the traits)
+  [[noreturn]] static void throw_common_component() {
+    throw Backend_error("bisector conic traits: curves with a common component");
+  }
+
   // x-candidates where two different non-vertical arcs may meet: the roots of their
   // resultant, or of the discriminant for the two branches of one conic.
   static Polynomial_1 meeting_polynomial(const X_monotone_curve_2& c1,
@@ -241,7 +246,7 @@ private:
     if (*c1.support() == *c2.support()) return c1.support()->disc();
     const Polynomial_1 r = internal::bisector_conic::resultant_y(*c1.support(), *c2.support());
     if (internal::bisector_conic::is_zero(r))
-      throw Backend_error("bisector conic traits: curves with a common component");
+      throw_common_component();
     return r;
   }
 
@@ -407,7 +412,7 @@ private:
         const Algebraic_x x(Rational(-r[1], r[0]));
         if (cmp(x, lo) != SMALLER && cmp(x, hi) != LARGER) roots.emplace_back(x, 1);
       } else if (internal::bisector_conic::is_zero(r[1])) {
-        throw Backend_error("bisector conic traits: curves with a common component");
+        throw_common_component();
       }
     } else {
       // The resultant in intervals first; exactly if that cannot isolate its roots, or if it
