@@ -407,12 +407,16 @@ private:
     const Conic_2 &f = *c1.support(), &g = *c2.support();
     std::vector<std::pair<Algebraic_x, int>> roots;
     if (f.is_line() && g.is_line()) { // (one rational x, without a polynomial)
-      const std::array<Integer, 2> r = internal::bisector_conic::resultant_y_of_lines(f, g);
-      if (!internal::bisector_conic::is_zero(r[0])) {
-        const Algebraic_x x(Rational(-r[1], r[0]));
+      using internal::bisector_conic::Line_pair;
+      Rational q;
+      switch (internal::bisector_conic::crossing_of_lines(f, g, q)) {
+      case Line_pair::crossing: {
+        const Algebraic_x x(q);
         if (cmp(x, lo) != SMALLER && cmp(x, hi) != LARGER) roots.emplace_back(x, 1);
-      } else if (internal::bisector_conic::is_zero(r[1])) {
-        throw_common_component();
+        break;
+      }
+      case Line_pair::parallel: break;
+      case Line_pair::coincident: throw_common_component();
       }
     } else {
       // The resultant in intervals first; exactly if that cannot isolate its roots, or if it

@@ -432,16 +432,24 @@ inline Polynomial_1 resultant_y(const Conic_2& f, const Conic_2& g) {
   }
   return resultant_y(m, n, Polynomial_1(f.y2()), f.y1(), f.y0(), Polynomial_1(g.y2()), g.y1(), g.y0());
 }
-/// For two lines that are not vertical (f, g: d x + e y + f, e != 0), their resultant
-/// (e_f d_g - d_f e_g) x + e_f f_g - f_f e_g as {x coefficient, constant}: they cross at
-/// x = -constant / x coefficient (Cramer's rule), and are parallel where that is zero.
-inline std::array<Integer, 2> resultant_y_of_lines(const Conic_2& f, const Conic_2& g) {
+/// How two lines that are not vertical (f, g: d x + e y + f, e != 0) meet.
+enum class Line_pair { crossing, parallel, coincident };
+/// Their resultant in y is (e_f d_g - d_f e_g) x + e_f f_g - f_f e_g: where it is not constant,
+/// they cross at its root (Cramer's rule), written into x, which must have a representation
+/// of its own (a line overlay makes thousands: no integer temporaries).
+inline Line_pair crossing_of_lines(const Conic_2& f, const Conic_2& g, Rational& x) {
   CGAL_precondition(f.is_line() && g.is_line() && !is_zero(f[4]) && !is_zero(g[4]));
-  std::array<Integer, 2> r; // (of their own representations, written in place)
-  mpz_mul(r[0].mpz(), f[4].mpz(), g[3].mpz());
-  mpz_submul(r[0].mpz(), f[3].mpz(), g[4].mpz());
-  mpz_mul(r[1].mpz(), f[4].mpz(), g[5].mpz());
-  mpz_submul(r[1].mpz(), f[5].mpz(), g[4].mpz());
+  const mpz_ptr n = mpq_numref(x.mpq()), d = mpq_denref(x.mpq());
+  mpz_mul(d, f[4].mpz(), g[3].mpz());
+  mpz_submul(d, f[3].mpz(), g[4].mpz());
+  mpz_mul(n, f[5].mpz(), g[4].mpz()); // minus the constant
+  mpz_submul(n, f[4].mpz(), g[5].mpz());
+  if (mpz_sgn(d) != 0) {
+    mpq_canonicalize(x.mpq());
+    return Line_pair::crossing;
+  }
+  const Line_pair r = mpz_sgn(n) == 0 ? Line_pair::coincident : Line_pair::parallel;
+  mpq_set_ui(x.mpq(), 0, 1); // (a valid rational again)
   return r;
 }
 /// An enclosure of resultant_y(f, g) / 2^k for some k, when both have y (else empty),
