@@ -401,9 +401,11 @@ private:
     }
     for (std::size_t next = 0; next < queue.size(); ++next) {
       const Face_handle g = queue[next];
+      const Interval_conic* d = // d_s^2 - d_owner^2 (none: s may take the face anywhere)
+          this->has_owner(g) ? &bisector(ps.index, this->owner(g)).intervals : nullptr;
       for_each_boundary_halfedge(g, [&](Halfedge_handle h) {
         const Face_handle g2 = h->twin()->face();
-        if (!g2->is_unbounded() && !searched.count(g2) && may_be_nearer(ps, h, boxes) &&
+        if (!g2->is_unbounded() && !searched.count(g2) && may_be_nearer(d, h, boxes) &&
             searched.insert(g2).second)
           queue.push_back(g2);
       });
@@ -653,11 +655,12 @@ private:
     return it->second;
   }
 
-  // Can s be nearer than the owner of h's face somewhere on h's edge? (false only if certain:
-  // d_s^2 - d_owner^2 is positive on the part of the edge's box near its bisector)
-  bool may_be_nearer(const Paraboloid& ps, Halfedge_handle h, Edge_boxes& boxes) const {
-    if (!this->has_owner(h->face())) return true;
-    const Interval_conic& g = bisector(ps.index, this->owner(h->face())).intervals;
+  // Can s be nearer than the owner of h's face somewhere on h's edge, given d = d_s^2 -
+  // d_owner^2 in intervals (null for a face without owner)? (false only if certain: d is
+  // positive on the part of the edge's box near its bisector)
+  bool may_be_nearer(const Interval_conic* d, Halfedge_handle h, Edge_boxes& boxes) const {
+    if (!d) return true;
+    const Interval_conic& g = *d;
     // Certainly nearer at an end, as at the vertices that s takes: no need to look along the
     // edge (which would halve its box down to the full depth to say so).
     const auto p = this->backend().to_interval(h->source()->point()),
