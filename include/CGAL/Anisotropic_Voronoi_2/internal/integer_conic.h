@@ -227,15 +227,16 @@ inline Integer_conic_coefficients primitive_difference(const Scaled_integer_coni
   // The zeros share one representation (a bisector of sites with one metric is a line:
   // half of them are zero); the others get their own, written in place.
   static const Gmpz zero(0);
-  Integer_conic_coefficients r{{zero, zero, zero, zero, zero, zero}};
-  for (int i = 0; i < 6; ++i) {
-    if (mpz_sgn(s.z[i]) == 0) continue;
-    r[i] = Gmpz();
-    if (mpz_cmp_ui(s.g, 1) == 0) mpz_set(r[i].mpz(), s.z[i]);
-    else if (mpz_cmp_si(s.g, -1) == 0) mpz_neg(r[i].mpz(), s.z[i]);
-    else mpz_divexact(r[i].mpz(), s.z[i], s.g);
-  }
-  return r;
+  auto coefficient = [&s](int i) {
+    if (mpz_sgn(s.z[i]) == 0) return zero;
+    Gmpz r;
+    if (mpz_cmp_ui(s.g, 1) == 0) mpz_set(r.mpz(), s.z[i]);
+    else if (mpz_cmp_si(s.g, -1) == 0) mpz_neg(r.mpz(), s.z[i]);
+    else mpz_divexact(r.mpz(), s.z[i], s.g);
+    return r;
+  };
+  return {{coefficient(0), coefficient(1), coefficient(2), coefficient(3), coefficient(4),
+           coefficient(5)}};
 }
 
 template <class FT>
