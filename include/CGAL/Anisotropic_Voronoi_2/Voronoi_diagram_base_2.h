@@ -35,6 +35,12 @@ namespace Anisotropic_Voronoi_2 {
  * owners, so it means the same for both diagrams: the owners of an edge or a vertex are the
  * owners of the faces around it. `PointLocation` is the %CGAL point-location class template the
  * queries use, `Arrangement` the arrangement (the true diagram's by default).
+ *
+ * \warning A diagram must not be used from several threads at once, not even through its
+ * const queries: they keep what they compute on first use (the faces that hold the sites,
+ * the Voronoi vertices, the wedge report), the exact points and curves of the bisector
+ * backend fill caches of their own as they are compared (roots, polynomials, enclosures),
+ * and the loose diagram's locate_near() counts its walks in statistics().
  */
 template <class K, class Backend,
           template <class> class PointLocation = Arr_trapezoid_ric_point_location,
