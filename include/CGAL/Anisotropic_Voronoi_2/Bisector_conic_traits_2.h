@@ -583,7 +583,7 @@ private:
       for (const auto& line : lines) make_x_monotone(Curve_2(line, cv.xmin(), cv.ymin(), cv.xmax(), cv.ymax()), oi);
       if (!lines.empty()) return oi;
     }
-    if (g->degree_in_y() == 1 && is_zero((*g)[1]) && is_zero((*g)[0]))
+    if (g->is_line() && g->degree_in_y() == 1) // (not vertical)
       return clip_line(g, cv, oi); // the bisector of two sites with one metric
     if (cv.xmin() == cv.xmax()) return oi;
     typedef boost::container::small_vector<Algebraic_x, 6> Xs; // (no allocation, mostly)
